@@ -1,0 +1,75 @@
+// Counter-based randomness: every random number is a pure function of a key, so any frame, pixel
+// or sample can be recomputed alone, in any order, on any thread or machine.
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+
+namespace ov9d {
+
+// SplitMix64's finaliser: a bijective mix with full avalanche.
+inline std::uint64_t mix64(std::uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebULL;
+    x ^= x >> 31;
+    return x;
+}
+
+// Hash of a sequence of keys (seed, scene, frame, purpose, …). Order matters.
+inline std::uint64_t hash_keys(std::initializer_list<std::uint64_t> keys) {
+    std::uint64_t h = 0x6a09e667f3bcc909ULL;
+    for (std::uint64_t k : keys) h = mix64(h ^ mix64(k + 0x9e3779b97f4a7c15ULL));
+    return h;
+}
+
+// Purposes, so that two uses of the same (seed, scene, frame) never share a stream.
+enum class RngPurpose : std::uint64_t {
+    Camera = 1,
+    Lights = 2,
+    Background = 3,
+    Layout = 4,
+    PixelSamples = 5,
+    Noise = 6,
+    Ransac = 7,
+};
+
+// A small stream generator (PCG32 output on a 64-bit LCG state) seeded from a key hash.
+// Cheap to create: make one per frame, pixel or task rather than sharing one.
+class Rng {
+  public:
+    explicit Rng(std::uint64_t key) : state_(mix64(key) | 1ULL), inc_((mix64(~key) << 1) | 1ULL) {
+        next_u32();
+    }
+    Rng(std::uint64_t seed, RngPurpose purpose, std::uint64_t a, std::uint64_t b = 0)
+        : Rng(hash_keys({seed, static_cast<std::uint64_t>(purpose), a, b})) {}
+
+    std::uint32_t next_u32() {
+        std::uint64_t old = state_;
+        state_ = old * 6364136223846793005ULL + inc_;
+        std::uint32_t xorshifted = static_cast<std::uint32_t>(((old >> 18u) ^ old) >> 27u);
+        std::uint32_t rot = static_cast<std::uint32_t>(old >> 59u);
+        return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
+    }
+    std::uint64_t next_u64() { return (std::uint64_t(next_u32()) << 32) | next_u32(); }
+    // Uniform in [0, 1), 53 bits.
+    double uniform() { return (next_u64() >> 11) * 0x1.0p-53; }
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    // Uniform integer in [0, n), n > 0, unbiased.
+    std::uint32_t below(std::uint32_t n) {
+        std::uint32_t threshold = (0u - n) % n;
+        for (;;) {
+            std::uint32_t r = next_u32();
+            if (r >= threshold) return r % n;
+        }
+    }
+    // Standard normal (Box–Muller, one value per call; deterministic).
+    double normal();
+
+  private:
+    std::uint64_t state_;
+    std::uint64_t inc_;
+};
+
+}  // namespace ov9d

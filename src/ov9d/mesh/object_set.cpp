@@ -1,0 +1,281 @@
+#include "ov9d/mesh/object_set.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <system_error>
+#include <tuple>
+
+#include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
+#include "ov9d/io/bop_json.h"
+#include "ov9d/io/json_fields.h"
+#include "ov9d/mesh/importers.h"
+
+namespace ov9d {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+std::string in_quotes(const std::string& s) {
+    return "'" + s + "'";
+}
+
+// Names become file and folder names downstream, so they stay plain.
+bool plain_name(const std::string& name) {
+    if (name.empty() || name == "." || name == "..") return false;
+    for (unsigned char c : name)
+        if (c == '/' || c == '\\' || c < 0x20 || c == 0x7f) return false;
+    return true;
+}
+
+// "bottle_001" -> "bottle"; a name without '_' is its own category.
+std::string category_from_name(const std::string& name) {
+    const std::size_t cut = name.rfind('_');
+    return cut == std::string::npos || cut == 0 ? name : name.substr(0, cut);
+}
+
+// Whether `inner` is `outer` or below it, both already canonical.
+bool inside(const fs::path& inner, const fs::path& outer) {
+    const fs::path rel = inner.lexically_relative(outer);
+    if (rel.empty()) return false;
+    const std::string first = rel.begin()->string();
+    return first != ".." && !rel.is_absolute();
+}
+
+bool loadable_mesh_file(const fs::path& path) {
+    return is_mesh_file(path.string()) || assimp_reads_extension(lower(path.extension().string()));
+}
+
+void check_scale(double scale_to_mm, const std::string& source) {
+    if (!std::isfinite(scale_to_mm) || !(scale_to_mm > 0))
+        throw Error(source, "scale to millimetres must be a positive number, not " +
+                                std::to_string(scale_to_mm));
+}
+
+ObjectEntry read_entry(const Json& item, std::size_t i, const fs::path& root,
+                       const std::string& manifest) {
+    std::string where = "objects[" + std::to_string(i) + "]";
+    auto fail = [&](const std::string& what) -> void {
+        throw Error(manifest, where + ": " + what);
+    };
+    if (!item.is_object()) fail("expected an object, found " + describe_json_type(item));
+
+    static const std::set<std::string> known = {"name", "category", "mesh", "unit", "scale_to_mm"};
+    for (const auto& [key, value] : item.items())
+        if (!known.count(key))
+            fail("unknown key " + in_quotes(key) +
+                 " (expected name, category, mesh, unit or scale_to_mm)");
+
+    auto string_field = [&](const char* key, bool required) -> std::string {
+        if (!item.contains(key)) {
+            if (required) fail(std::string("missing \"") + key + "\"");
+            return {};
+        }
+        const Json& v = item.at(key);
+        if (!v.is_string())
+            fail(std::string("\"") + key + "\" must be a string, not " + describe_json_type(v));
+        if (v.get<std::string>().empty()) fail(std::string("\"") + key + "\" is empty");
+        return v.get<std::string>();
+    };
+
+    ObjectEntry entry;
+    entry.name = string_field("name", true);
+    where += " (" + in_quotes(entry.name) + ")";
+    if (!plain_name(entry.name))
+        fail("name " + in_quotes(entry.name) + " must not hold '/', '\\' or control characters");
+    entry.category = string_field("category", false);
+    if (entry.category.empty()) entry.category = category_from_name(entry.name);
+    if (!plain_name(entry.category))
+        fail("category " + in_quotes(entry.category) +
+             " must not hold '/', '\\' or control characters");
+
+    if (item.contains("unit") && item.contains("scale_to_mm"))
+        fail("give \"unit\" or \"scale_to_mm\", not both");
+    if (item.contains("unit")) {
+        const std::string unit = string_field("unit", true);
+        try {
+            entry.scale_to_mm = unit_scale_to_mm(unit);
+        } catch (const Error& e) {
+            fail(e.reason());
+        }
+    } else if (item.contains("scale_to_mm")) {
+        const Json& v = item.at("scale_to_mm");
+        if (!v.is_number()) fail("\"scale_to_mm\" must be a number, not " + describe_json_type(v));
+        entry.scale_to_mm = v.get<double>();
+        if (!std::isfinite(entry.scale_to_mm) || !(entry.scale_to_mm > 0))
+            fail("\"scale_to_mm\" must be a positive number, not " + v.dump());
+    }
+
+    entry.mesh = string_field("mesh", true);
+    const fs::path given(entry.mesh);
+    if (given.is_absolute())
+        fail("mesh path " + in_quotes(entry.mesh) +
+             " is absolute; it must be relative to the manifest's folder");
+    std::error_code ec;
+    // weakly_canonical resolves symlinks too, so a link pointing out of the folder is caught.
+    const fs::path resolved = fs::weakly_canonical(root / given, ec);
+    if (ec || !inside(resolved, root))
+        fail("mesh path " + in_quotes(entry.mesh) + " leaves the manifest's folder " +
+             root.string());
+    if (!fs::exists(resolved, ec))
+        fail("mesh " + in_quotes(entry.mesh) + " not found (looked for " + resolved.string() + ")");
+    if (!fs::is_regular_file(resolved, ec))
+        fail("mesh " + in_quotes(entry.mesh) + " is not a file");
+    if (!loadable_mesh_file(resolved))
+        fail("mesh " + in_quotes(entry.mesh) + " is not in a format ov9d reads");
+    entry.mesh_path = resolved.string();
+    return entry;
+}
+
+// Discovery's choice among the mesh files of one object folder, best first.
+auto mesh_rank(const fs::path& relative) {
+    static const std::map<std::string, int> priority = {
+        {".obj", 1}, {".glb", 2}, {".gltf", 3}, {".ply", 4}};
+    const std::string generic = relative.generic_string();
+    const bool scan =
+        generic == "Scan/Scan.obj" ||
+        (generic.size() > 14 && generic.compare(generic.size() - 14, 14, "/Scan/Scan.obj") == 0);
+    auto it = priority.find(lower(relative.extension().string()));
+    const int ext = it == priority.end() ? 5 : it->second;
+    return std::make_tuple(scan ? 0 : 1, ext, generic.size(), generic);
+}
+
+std::vector<fs::path> sorted_subfolders(const fs::path& dir) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (!name.empty() && name[0] != '.' && e.is_directory(ec)) out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+double unit_scale_to_mm(const std::string& unit) {
+    if (unit == "mm") return 1.0;
+    if (unit == "cm") return 10.0;
+    if (unit == "m") return 1000.0;
+    throw Error("", "unknown unit " + in_quotes(unit) + " (expected mm, cm or m)");
+}
+
+bool is_mesh_file(const std::string& path) {
+    static const std::set<std::string> extensions = {
+        ".obj", ".glb", ".gltf", ".ply", ".stl", ".off",  ".dae", ".fbx", ".3ds",
+        ".x",   ".lwo", ".ase",  ".3mf", ".ac",  ".ms3d", ".x3d", ".amf", ".blend"};
+    return extensions.count(lower(fs::path(path).extension().string())) > 0;
+}
+
+ObjectSet read_object_set_manifest(const std::string& manifest_path) {
+    const Json doc = read_json(manifest_path);
+    if (!doc.is_object())
+        throw Error(manifest_path,
+                    "expected an object with \"objects\", found " + describe_json_type(doc));
+    for (const auto& [key, value] : doc.items())
+        if (key != "objects")
+            throw Error(manifest_path,
+                        "unknown top-level key " + in_quotes(key) + " (expected \"objects\")");
+    if (!doc.contains("objects")) throw Error(manifest_path, "missing \"objects\"");
+    const Json& objects = doc.at("objects");
+    if (!objects.is_array())
+        throw Error(manifest_path,
+                    "\"objects\" must be an array, not " + describe_json_type(objects));
+    if (objects.empty()) throw Error(manifest_path, "\"objects\" is empty");
+
+    std::error_code ec;
+    fs::path dir = fs::path(manifest_path).parent_path();
+    if (dir.empty()) dir = ".";
+    const fs::path root = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+    if (ec) throw Error(manifest_path, "cannot resolve its folder: " + ec.message());
+
+    ObjectSet set;
+    set.source = manifest_path;
+    std::map<std::string, std::size_t> seen;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        ObjectEntry entry = read_entry(objects[i], i, root, manifest_path);
+        auto [it, inserted] = seen.emplace(entry.name, i);
+        if (!inserted)
+            throw Error(manifest_path, "objects[" + std::to_string(i) + "]: duplicate name " +
+                                           in_quotes(entry.name) + " (first used by objects[" +
+                                           std::to_string(it->second) + "])");
+        set.objects.push_back(std::move(entry));
+    }
+    return set;
+}
+
+ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
+    check_scale(scale_to_mm, root);
+    std::error_code ec;
+    if (!fs::is_directory(root, ec)) throw Error(root, "not a folder");
+
+    ObjectSet set;
+    set.source = root;
+    for (const fs::path& category : sorted_subfolders(root)) {
+        for (const fs::path& object : sorted_subfolders(category)) {
+            std::vector<fs::path> meshes;
+            const auto options = fs::directory_options::skip_permission_denied;
+            for (fs::recursive_directory_iterator it(object, options, ec), end; !ec && it != end;
+                 it.increment(ec)) {
+                const std::string name = it->path().filename().string();
+                if (!name.empty() && name[0] == '.') {
+                    if (it->is_directory(ec)) it.disable_recursion_pending();
+                    continue;
+                }
+                if (it->is_regular_file(ec) && is_mesh_file(it->path().string()))
+                    meshes.push_back(it->path().lexically_relative(object));
+            }
+            if (ec) throw Error(object.string(), "cannot list: " + ec.message());
+            if (meshes.empty()) {
+                warn(object.string(), "no mesh file in this object folder; skipped");
+                continue;
+            }
+            const fs::path best = *std::min_element(
+                meshes.begin(), meshes.end(),
+                [](const fs::path& a, const fs::path& b) { return mesh_rank(a) < mesh_rank(b); });
+            ObjectEntry entry;
+            entry.name = object.filename().string();
+            entry.category = category.filename().string();
+            entry.mesh = (fs::path(entry.category) / entry.name / best).generic_string();
+            entry.mesh_path = (object / best).string();
+            entry.scale_to_mm = scale_to_mm;
+            set.objects.push_back(std::move(entry));
+        }
+    }
+    if (set.objects.empty())
+        throw Error(root, "no mesh files found in <category>/<object>/ folders below it");
+    std::sort(set.objects.begin(), set.objects.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.category, a.name) < std::tie(b.category, b.name);
+    });
+    std::map<std::string, const ObjectEntry*> by_name;
+    for (const ObjectEntry& e : set.objects) {
+        auto [it, inserted] = by_name.emplace(e.name, &e);
+        if (!inserted)
+            throw Error(root, "two objects are named " + in_quotes(e.name) + " (" +
+                                  it->second->mesh + " and " + e.mesh + "); names must be unique");
+    }
+    return set;
+}
+
+ObjectSet open_object_set(const std::string& path, double scale_to_mm) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) throw Error(path, "object set not found");
+    if (fs::is_regular_file(status)) return read_object_set_manifest(path);
+    const fs::path manifest = fs::path(path) / "objectset.json";
+    if (fs::is_regular_file(manifest, ec)) return read_object_set_manifest(manifest.string());
+    return discover_object_tree(path, scale_to_mm);
+}
+
+}  // namespace ov9d

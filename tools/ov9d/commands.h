@@ -1,0 +1,16 @@
+// Each subcommand registers itself on the top-level app; main() runs the one chosen.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace ov9d::cli {
+
+// A subcommand's action, run after parsing; returns the process exit code.
+using Action = std::function<int()>;
+
+// Registers `ov9d info` and stores its action in *action when it is the one chosen.
+void add_info_command(CLI::App& app, Action* action);
+
+}  // namespace ov9d::cli

@@ -1,0 +1,45 @@
+// ov9d: category-level 9D object pose datasets, estimation and evaluation.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "ov9d/core/error.h"
+
+namespace {
+
+const char* kDescription =
+    "ov9d — category-level 9D object pose: datasets from scanned meshes (BOP format with NOCS),\n"
+    "symmetry annotation, pose estimation and evaluation.\n\n"
+    "Examples:\n"
+    "  ov9d info examples/objects                 objects, sizes and diameters of a set\n"
+    "  ov9d info --unit m tests/data/meshes/fuze.obj\n"
+    "  ov9d info --json datasets/oo3d9d_single    scenes, images and objects of a dataset\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app(kDescription, "ov9d");
+    app.set_version_flag("--version", std::string("ov9d ") + OV9D_VERSION);
+    app.require_subcommand(1);
+    app.fallthrough(false);
+
+    ov9d::cli::Action action;
+    ov9d::cli::add_info_command(app, &action);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        return action ? action() : 0;
+    } catch (const ov9d::Error& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+    }
+    return 1;
+}
