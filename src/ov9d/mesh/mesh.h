@@ -25,6 +25,8 @@ struct Material {
     Eigen::Vector4f base_color_factor{1, 1, 1, 1};  // linear RGBA
     float metallic = 0.0f;
     float roughness = 1.0f;
+    float specular_weight =
+        1.0f;  // scales the specular lobe (KHR_materials_specular); 0 = Lambert only
     Eigen::Vector3f specular{0, 0, 0};  // MTL Ks (linear), kept for the renderer's mapping
     float shininess = 0.0f;             // MTL Ns
     Eigen::Vector3f emission{0, 0, 0};  // linear radiance scale

@@ -1,0 +1,120 @@
+#include "ov9d/render/bsdf.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ov9d {
+namespace {
+
+// An orthonormal basis around a unit vector (Duff et al. 2017's branchless construction).
+void basis(const Vec3& n, Vec3* t, Vec3* b) {
+    const double sign = std::copysign(1.0, n.z());
+    const double a = -1.0 / (sign + n.z());
+    const double c = n.x() * n.y() * a;
+    *t = Vec3(1.0 + sign * n.x() * n.x() * a, sign * c, -sign * n.x());
+    *b = Vec3(c, sign + n.y() * n.y() * a, -n.y());
+}
+
+}  // namespace
+
+Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo)
+    : ng_(ng), wo_world_(wo) {
+    // Shade from the side the viewer is on: flip both normals to face ωo.
+    n_ = n;
+    if (ng_.dot(wo) < 0) ng_ = -ng_;
+    if (n_.dot(ng_) < 0) n_ = -n_;
+    basis(n_, &t_, &b_);
+    wo_ = to_local(wo);
+    if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // a shading normal turned away from the viewer
+    wo_.normalize();
+    const float cos_o = static_cast<float>(wo_.z());
+    const float m = std::pow(1.0f - std::clamp(cos_o, 0.0f, 1.0f), 5.0f);
+    specular_ = (p.f0 + (Rgb::Ones() - p.f0) * m) * std::clamp(p.specular_weight, 0.0f, 1.0f);
+    diffuse_ = (Rgb::Ones() - specular_).cwiseProduct(p.base_color) *
+               ((1.0f - std::clamp(p.metallic, 0.0f, 1.0f)) / float(M_PI));
+    const double roughness = std::clamp(double(p.roughness), 0.03, 1.0);
+    alpha_ = roughness * roughness;
+    const double ws = luminance(specular_), wd = luminance(diffuse_) * M_PI;
+    p_specular_ = ws + wd > 0 ? std::clamp(ws / (ws + wd), 0.05, 0.95) : 0.5;
+}
+
+double Bsdf::ggx_d(const Vec3& h) const {
+    const double a2 = alpha_ * alpha_;
+    const double c2 = h.z() * h.z();
+    const double d = c2 * (a2 - 1.0) + 1.0;
+    return a2 / (M_PI * d * d);
+}
+
+double Bsdf::lambda(const Vec3& w) const {
+    const double c2 = w.z() * w.z();
+    if (c2 >= 1.0) return 0.0;
+    const double tan2 = (1.0 - c2) / c2;
+    return 0.5 * (std::sqrt(1.0 + alpha_ * alpha_ * tan2) - 1.0);
+}
+
+bool Bsdf::same_side(const Vec3& wi) const {
+    // Light must arrive from the viewer's side of the geometric surface (no leaks through it).
+    return wi.dot(ng_) > 0;
+}
+
+Rgb Bsdf::eval(const Vec3& wi_world) const {
+    if (!same_side(wi_world)) return Rgb::Zero();
+    const Vec3 wi = to_local(wi_world);
+    if (wi.z() <= 0) return Rgb::Zero();
+    Rgb f = diffuse_ * float(wi.z());
+    Vec3 h = wo_ + wi;
+    if (h.squaredNorm() > 0) {
+        h.normalize();
+        const double g2 = 1.0 / (1.0 + lambda(wo_) + lambda(wi));
+        const double spec = ggx_d(h) * g2 / (4.0 * wo_.z());  // × cos θi / cos θi
+        f += specular_ * float(spec);
+    }
+    return f;
+}
+
+double Bsdf::pdf(const Vec3& wi_world) const {
+    if (!same_side(wi_world)) return 0.0;
+    const Vec3 wi = to_local(wi_world);
+    if (wi.z() <= 0) return 0.0;
+    const double pdf_diffuse = wi.z() / M_PI;
+    Vec3 h = wo_ + wi;
+    double pdf_spec = 0.0;
+    if (h.squaredNorm() > 0) {
+        h.normalize();
+        // Visible-normal sampling: D_wo(h) / (4 ωo·h) = G1(ωo) D(h) / (4 cos θo).
+        const double g1 = 1.0 / (1.0 + lambda(wo_));
+        pdf_spec = g1 * ggx_d(h) / (4.0 * wo_.z());
+    }
+    return p_specular_ * pdf_spec + (1.0 - p_specular_) * pdf_diffuse;
+}
+
+bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {
+    Vec3 wi;
+    if (u_lobe < p_specular_) {
+        // Heitz 2018: sample the GGX distribution of visible normals.
+        Vec3 vh = Vec3(alpha_ * wo_.x(), alpha_ * wo_.y(), wo_.z()).normalized();
+        const double len2 = vh.x() * vh.x() + vh.y() * vh.y();
+        Vec3 t1 = len2 > 0 ? Vec3(-vh.y(), vh.x(), 0) / std::sqrt(len2) : Vec3(1, 0, 0);
+        Vec3 t2 = vh.cross(t1);
+        const double r = std::sqrt(u.x());
+        const double phi = 2.0 * M_PI * u.y();
+        double p1 = r * std::cos(phi), p2 = r * std::sin(phi);
+        const double sv = 0.5 * (1.0 + vh.z());
+        p2 = (1.0 - sv) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + sv * p2;
+        Vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
+        Vec3 h = Vec3(alpha_ * nh.x(), alpha_ * nh.y(), std::max(1e-9, nh.z())).normalized();
+        wi = 2.0 * wo_.dot(h) * h - wo_;
+        if (wi.z() <= 0) return false;
+    } else {
+        // Cosine-weighted hemisphere (Malley's method).
+        const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
+        wi = Vec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
+    }
+    s->wi = to_world(wi).normalized();
+    s->pdf = pdf(s->wi);
+    if (!(s->pdf > 0)) return false;
+    s->weight = eval(s->wi) / float(s->pdf);
+    return s->weight.allFinite();
+}
+
+}  // namespace ov9d

@@ -1,0 +1,59 @@
+// The surface model: Lambert diffuse plus a GGX microfacet lobe with height-correlated Smith
+// shadowing, combined so that no surface reflects more than it receives:
+//   f = F(n·ωo) · f_ggx(F = 1) + (1 − F(n·ωo)) · (1 − metallic) · base / π,
+// F Schlick's Fresnel with F0 = mix(0.04, base, metallic) (or MTL's Ks). White GGX reflects at
+// most 1 (shadowing only loses energy) and Lambert exactly 1, so the mix is ≤ 1 per channel.
+#pragma once
+
+#include "ov9d/core/transform.h"
+#include "ov9d/render/color.h"
+
+namespace ov9d {
+
+struct BsdfParams {
+    Rgb base_color{0.8f, 0.8f, 0.8f};  // linear
+    float metallic = 0.0f;
+    float roughness = 1.0f;        // perceptual (glTF); α = roughness²
+    Rgb f0{0.04f, 0.04f, 0.04f};   // normal-incidence reflectance of the specular lobe
+    float specular_weight = 1.0f;  // scales F (KHR_materials_specular); 0 = pure Lambert
+};
+
+// F0 as glTF's metallic-roughness model defines it.
+inline Rgb gltf_f0(const Rgb& base, float metallic) {
+    return Rgb::Constant(0.04f) * (1.0f - metallic) + base * metallic;
+}
+
+struct BsdfSample {
+    Vec3 wi;           // world (camera-frame) direction, unit
+    Rgb weight;        // f · |cos θi| / pdf
+    double pdf = 0.0;  // solid angle
+};
+
+class Bsdf {
+  public:
+    // `n` is the shading normal, `ng` the geometric one; both unit, camera frame. `wo` points
+    // away from the surface (towards the viewer).
+    Bsdf(const BsdfParams& params, const Vec3& n, const Vec3& ng, const Vec3& wo);
+
+    // f(ωo, ωi) · |cos θi| (0 for directions below the geometric surface).
+    Rgb eval(const Vec3& wi) const;
+    double pdf(const Vec3& wi) const;
+    // `u_lobe` picks the lobe; `u` the direction in it. Returns false if no direction.
+    bool sample(double u_lobe, const Vec2& u, BsdfSample* s) const;
+
+  private:
+    Vec3 to_local(const Vec3& v) const { return {v.dot(t_), v.dot(b_), v.dot(n_)}; }
+    Vec3 to_world(const Vec3& v) const { return v.x() * t_ + v.y() * b_ + v.z() * n_; }
+    double ggx_d(const Vec3& h) const;
+    double lambda(const Vec3& w) const;
+    bool same_side(const Vec3& wi) const;
+
+    Vec3 n_, t_, b_, ng_, wo_world_;
+    Vec3 wo_;       // local
+    Rgb diffuse_;   // (1 − F(n·ωo)) (1 − metallic) base / π
+    Rgb specular_;  // F(n·ωo)
+    double alpha_ = 1.0;
+    double p_specular_ = 0.5;
+};
+
+}  // namespace ov9d

@@ -1,0 +1,81 @@
+#include "ov9d/render/distribution.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ov9d {
+
+Distribution1D::Distribution1D(std::vector<double> weights) : weights_(std::move(weights)) {
+    cdf_.assign(weights_.size() + 1, 0.0);
+    for (size_t i = 0; i < weights_.size(); ++i) {
+        double w = weights_[i];
+        if (!(w > 0) || !std::isfinite(w)) w = weights_[i] = 0.0;
+        cdf_[i + 1] = cdf_[i] + w;
+    }
+    total_ = cdf_.back();
+}
+
+int Distribution1D::sample_discrete(double u, double* pmf_out, double* remapped) const {
+    const int n = size();
+    int cell;
+    if (total_ > 0) {
+        const double target = u * total_;
+        cell = int(std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin()) - 1;
+        cell = std::clamp(cell, 0, n - 1);
+        while (cell > 0 && weights_[cell] == 0) --cell;  // never land on a zero cell
+        while (cell < n - 1 && weights_[cell] == 0) ++cell;
+    } else {
+        cell = std::clamp(int(u * n), 0, n - 1);
+    }
+    if (pmf_out) *pmf_out = total_ > 0 ? weights_[cell] / total_ : 1.0 / n;
+    if (remapped) {
+        double r = total_ > 0 && weights_[cell] > 0 ? (u * total_ - cdf_[cell]) / weights_[cell]
+                                                    : u * n - cell;
+        *remapped = std::clamp(r, 0.0, 1.0 - 1e-12);
+    }
+    return cell;
+}
+
+double Distribution1D::sample_continuous(double u, double* pdf_out, int* cell_out) const {
+    double pmf_cell, offset;
+    const int cell = sample_discrete(u, &pmf_cell, &offset);
+    const int n = size();
+    if (pdf_out) *pdf_out = pmf_cell * n;
+    if (cell_out) *cell_out = cell;
+    return (cell + offset) / n;
+}
+
+double Distribution1D::pdf(double x) const {
+    const int n = size();
+    if (n == 0) return 0.0;
+    const int cell = std::clamp(int(x * n), 0, n - 1);
+    return (total_ > 0 ? weights_[cell] / total_ : 1.0 / n) * n;
+}
+
+Distribution2D::Distribution2D(const std::vector<double>& weights, int nx, int ny) {
+    std::vector<double> row_totals(ny);
+    rows_.reserve(ny);
+    for (int y = 0; y < ny; ++y) {
+        rows_.emplace_back(std::vector<double>(weights.begin() + size_t(y) * nx,
+                                               weights.begin() + size_t(y + 1) * nx));
+        row_totals[y] = rows_.back().total();
+    }
+    marginal_ = Distribution1D(std::move(row_totals));
+}
+
+Vec2 Distribution2D::sample(const Vec2& u, double* pdf_out) const {
+    double pdf_y, pdf_x;
+    int row;
+    const double y = marginal_.sample_continuous(u.y(), &pdf_y, &row);
+    const double x = rows_[row].sample_continuous(u.x(), &pdf_x);
+    if (pdf_out) *pdf_out = pdf_x * pdf_y;
+    return {x, y};
+}
+
+double Distribution2D::pdf(const Vec2& p) const {
+    const int ny = int(rows_.size());
+    const int row = std::clamp(int(p.y() * ny), 0, ny - 1);
+    return marginal_.pdf(p.y()) * rows_[row].pdf(p.x());
+}
+
+}  // namespace ov9d

@@ -1,0 +1,214 @@
+#include "ov9d/render/gt_passes.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ov9d/core/error.h"
+
+namespace ov9d {
+namespace {
+
+// A ray from the camera centre; tnear 0 and a mask selecting what it may hit.
+RTCRayHit make_ray(const Vec3& dir, unsigned mask) {
+    RTCRayHit rh;
+    rh.ray.org_x = rh.ray.org_y = rh.ray.org_z = 0.0f;
+    rh.ray.dir_x = static_cast<float>(dir.x());
+    rh.ray.dir_y = static_cast<float>(dir.y());
+    rh.ray.dir_z = static_cast<float>(dir.z());
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.time = 0.0f;
+    rh.ray.mask = mask;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
+// For amodal queries when several objects share a mask bit (> 30 objects): only hits on the
+// wanted instance count.
+struct InstanceFilterContext {
+    RTCIntersectContext context;
+    unsigned wanted_instance;
+};
+
+void instance_filter(const RTCFilterFunctionNArguments* args) {
+    const auto* ctx = reinterpret_cast<const InstanceFilterContext*>(args->context);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        unsigned inst = RTCHitN_instID(args->hit, args->N, i, 0);
+        if (inst != ctx->wanted_instance) args->valid[i] = 0;
+    }
+}
+
+// Pixel bounds [x0, x1) × [y0, y1) on the canvas [−W, 2W) × [−H, 2H) that can contain the
+// projection of the instance's bounding box; the whole canvas if the box reaches behind the
+// camera.
+std::array<int, 4> projected_bounds(const RenderInstance& inst, const Camera& cam) {
+    const int W = cam.width, H = cam.height;
+    std::array<int, 4> all{-W, -H, 2 * W, 2 * H};
+    const Vec3 lo = inst.shape->bbox_min(), hi = inst.shape->bbox_max();
+    double u0 = std::numeric_limits<double>::infinity(), v0 = u0, u1 = -u0, v1 = -u0;
+    for (int c = 0; c < 8; ++c) {
+        Vec3 corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                    (c & 4) ? hi.z() : lo.z());
+        Vec3 p = inst.cam_from_model * corner;
+        if (p.z() <= 1e-6) return all;
+        Vec2 uv = cam.project(p);
+        u0 = std::min(u0, uv.x());
+        u1 = std::max(u1, uv.x());
+        v0 = std::min(v0, uv.y());
+        v1 = std::max(v1, uv.y());
+    }
+    // Pixel x samples at x + 0.5: include every pixel whose centre may fall inside, plus one.
+    auto clampi = [](double v, int lo_, int hi_) {
+        return static_cast<int>(std::clamp(v, double(lo_), double(hi_)));
+    };
+    return {clampi(std::floor(u0) - 1, -W, 2 * W), clampi(std::floor(v0) - 1, -H, 2 * H),
+            clampi(std::ceil(u1) + 1, -W, 2 * W), clampi(std::ceil(v1) + 1, -H, 2 * H)};
+}
+
+// bop_toolkit's calc_2d_bbox: [min x, min y, max x − min x, max y − min y].
+struct BoxAccumulator {
+    int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = std::numeric_limits<int>::min(),
+        y1 = x1;
+    void add(int x, int y) {
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+    }
+    void merge(const BoxAccumulator& o) {
+        x0 = std::min(x0, o.x0);
+        y0 = std::min(y0, o.y0);
+        x1 = std::max(x1, o.x1);
+        y1 = std::max(y1, o.y1);
+    }
+    std::array<int, 4> box() const { return {x0, y0, x1 - x0, y1 - y0}; }
+};
+
+}  // namespace
+
+GtImages render_gt(const FrameScene& scene, const Camera& camera) {
+    const int W = camera.width, H = camera.height;
+    if (W <= 0 || H <= 0) throw Error("camera", "image size must be positive");
+    if (!(camera.fx() > 0) || !(camera.fy() > 0) || !camera.K.allFinite())
+        throw Error("camera", "focal lengths must be positive and finite");
+
+    GtImages gt;
+    gt.width = W;
+    gt.height = H;
+    const size_t n = size_t(W) * H;
+    gt.depth_mm.assign(n, 0.0f);
+    gt.gt_index.assign(n, -1);
+    gt.nocs.assign(n, Eigen::Vector3f::Zero());
+    gt.normal_cam.assign(n, Eigen::Vector3f::Zero());
+    const int objects = scene.object_count();
+    gt.objects.resize(objects);
+    for (ObjectGt& o : gt.objects) {
+        o.amodal.assign(n, 0);
+        o.visible.assign(n, 0);
+    }
+
+    // Pass 1: the visible surface of each pixel centre.
+    tbb::parallel_for(0, H, [&](int y) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        for (int x = 0; x < W; ++x) {
+            const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
+            RTCRayHit rh = make_ray(dir, kSolidMask);
+            rtcIntersect1(scene.scene(), &ctx, &rh);
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+            const unsigned inst_id = rh.hit.instID[0];
+            const RenderInstance& inst = scene.instances()[inst_id];
+            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+            const Vec3 org_model = model_from_cam.t;  // the camera centre
+            const Vec3 dir_model = model_from_cam.R * dir;
+            auto hit = inst.shape->refine_hit(org_model, dir_model, int(rh.hit.primID), rh.hit.u,
+                                              rh.hit.v, rh.ray.tfar);
+            const size_t p = gt.pixel(x, y);
+            double t = hit ? hit->t : double(rh.ray.tfar);
+            gt.depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
+            Vec3 n_cam = hit ? inst.cam_from_model.R * hit->ng_model
+                             : Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
+            if (n_cam.dot(dir) > 0) n_cam = -n_cam;
+            gt.normal_cam[p] = n_cam.cast<float>();
+            const int g = scene.gt_index(int(inst_id));
+            if (g < 0) continue;
+            gt.gt_index[p] = g;
+            const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
+            const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
+            gt.nocs[p] = nocs_of(p_model, size.norm());
+            gt.objects[g].visible[p] = 1;
+            gt.objects[g].amodal[p] = 1;
+        }
+    });
+
+    // Pass 2: per object, the pixels of the 3W×3H canvas inside its projected box that pass 1
+    // did not already give it, with rays that can hit only that object (its mask bit, and the
+    // instance filter when bits are shared).
+    const bool shared_bits = objects > 30;
+    for (int g = 0; g < objects; ++g) {
+        const int inst_index = scene.object_instances()[g];
+        const RenderInstance& inst = scene.instances()[inst_index];
+        const auto b = projected_bounds(inst, camera);
+        ObjectGt& obj = gt.objects[g];
+        struct Partial {
+            int all = 0;
+            BoxAccumulator box;
+        };
+        std::vector<Partial> rows(std::max(0, b[3] - b[1]));
+        tbb::parallel_for(b[1], b[3], [&](int y) {
+            InstanceFilterContext fctx;
+            rtcInitIntersectContext(&fctx.context);
+            fctx.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            fctx.wanted_instance = static_cast<unsigned>(inst_index);
+            if (shared_bits) fctx.context.filter = instance_filter;
+            Partial& part = rows[y - b[1]];
+            for (int x = b[0]; x < b[2]; ++x) {
+                const bool inside = x >= 0 && y >= 0 && x < W && y < H;
+                bool covered = inside && obj.visible[gt.pixel(x, y)];
+                if (!covered) {
+                    RTCRay ray =
+                        make_ray(camera_ray_dir(camera, x + 0.5, y + 0.5), object_mask_bit(g)).ray;
+                    rtcOccluded1(scene.scene(), &fctx.context, &ray);
+                    covered = ray.tfar < 0;  // Embree marks an occluded ray with tfar = −inf
+                }
+                if (!covered) continue;
+                ++part.all;
+                part.box.add(x, y);
+                if (inside) obj.amodal[gt.pixel(x, y)] = 1;
+            }
+        });
+        BoxAccumulator box;
+        for (const Partial& part : rows) {
+            obj.px_count_all += part.all;
+            box.merge(part.box);
+        }
+        BoxAccumulator box_visib;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const size_t p = gt.pixel(x, y);
+                if (obj.visible[p]) {
+                    ++obj.px_count_visib;
+                    box_visib.add(x, y);
+                }
+                if (obj.amodal[p] && gt.depth_mm[p] > 0) ++obj.px_count_valid;
+            }
+        // As bop_toolkit: boxes only for objects with a visible pixel.
+        if (obj.px_count_visib > 0) {
+            obj.bbox_obj = box.box();
+            obj.bbox_visib = box_visib.box();
+        }
+        obj.visib_fract =
+            obj.px_count_all > 0 ? double(obj.px_count_visib) / obj.px_count_all : 0.0;
+    }
+    return gt;
+}
+
+}  // namespace ov9d

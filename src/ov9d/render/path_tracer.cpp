@@ -1,0 +1,281 @@
+#include "ov9d/render/path_tracer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ov9d/core/error.h"
+#include "ov9d/render/bsdf.h"
+#include "ov9d/render/gt_passes.h"
+#include "ov9d/render/sampler.h"
+#include "ov9d/render/shading.h"
+
+namespace ov9d {
+namespace {
+
+constexpr int kTile = 16;
+
+double power_heuristic(double a, double b) {
+    const double a2 = a * a, b2 = b * b;
+    return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0;
+}
+
+void init_ray(RTCRay& r, const Vec3& org, const Vec3& dir, float tfar, unsigned mask) {
+    r.org_x = float(org.x());
+    r.org_y = float(org.y());
+    r.org_z = float(org.z());
+    r.dir_x = float(dir.x());
+    r.dir_y = float(dir.y());
+    r.dir_z = float(dir.z());
+    r.tnear = 0.0f;
+    r.tfar = tfar;
+    r.time = 0.0f;
+    r.mask = mask;
+    r.id = 0;
+    r.flags = 0;
+}
+
+// Moves a ray origin off the surface, to the side `dir` leaves towards: far enough that the float
+// traversal cannot re-hit the surface, small against any object in mm.
+Vec3 offset_origin(const Vec3& p, const Vec3& ng, const Vec3& dir) {
+    const double eps = 1e-5 * (p.cwiseAbs().maxCoeff() + 1.0);
+    return p + (ng.dot(dir) >= 0 ? eps : -eps) * ng;
+}
+
+// Pixels whose whole footprint can see nothing but the background: outside the projected
+// bounds of every instance and rectangle light (1-pixel margin).
+std::vector<std::uint8_t> coverage(const FrameScene& scene, const Camera& cam) {
+    const int W = cam.width, H = cam.height;
+    std::vector<std::uint8_t> covered(size_t(W) * H, 0);
+    auto mark = [&](const std::vector<Vec3>& corners_cam) {
+        double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
+        for (const Vec3& p : corners_cam) {
+            if (p.z() <= 1e-6) {
+                std::fill(covered.begin(), covered.end(), 1);
+                return;
+            }
+            Vec2 uv = cam.project(p);
+            u0 = std::min(u0, uv.x());
+            u1 = std::max(u1, uv.x());
+            v0 = std::min(v0, uv.y());
+            v1 = std::max(v1, uv.y());
+        }
+        const int x0 = int(std::clamp(std::floor(u0) - 1, 0.0, double(W)));
+        const int x1 = int(std::clamp(std::ceil(u1) + 1, 0.0, double(W)));
+        const int y0 = int(std::clamp(std::floor(v0) - 1, 0.0, double(H)));
+        const int y1 = int(std::clamp(std::ceil(v1) + 1, 0.0, double(H)));
+        for (int y = y0; y < y1; ++y)
+            std::fill(covered.begin() + size_t(y) * W + x0, covered.begin() + size_t(y) * W + x1,
+                      1);
+    };
+    for (const RenderInstance& inst : scene.instances()) {
+        std::vector<Vec3> corners;
+        const Vec3 lo = inst.shape->bbox_min(), hi = inst.shape->bbox_max();
+        for (int c = 0; c < 8; ++c)
+            corners.push_back(inst.cam_from_model * Vec3((c & 1) ? hi.x() : lo.x(),
+                                                         (c & 2) ? hi.y() : lo.y(),
+                                                         (c & 4) ? hi.z() : lo.z()));
+        mark(corners);
+    }
+    for (const RectLight& r : scene.rect_lights())
+        mark({r.corner, r.corner + r.edge_u, r.corner + r.edge_v, r.corner + r.edge_u + r.edge_v});
+    return covered;
+}
+
+class PathTracer {
+  public:
+    PathTracer(const FrameScene& scene, const Camera& cam, const LightSet& lights,
+               const Environment& env, const Background& bg, const RenderSettings& settings)
+        : scene_(scene), cam_(cam), lights_(lights), env_(env), bg_(bg), settings_(settings) {}
+
+    Rgb background(const Vec3& dir, int x, int y) const {
+        switch (bg_.kind) {
+            case Background::Kind::Constant:
+                return bg_.color;
+            case Background::Kind::Image:
+                return (*bg_.image)[size_t(y) * cam_.width + x];
+            case Background::Kind::Environment:
+            default:
+                return env_.radiance(dir);
+        }
+    }
+
+    Rgb trace_background(int x, int y, PixelSampler& sampler) const {
+        const Vec2 jitter = sampler.next_2d();
+        return background(camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized(), x, y);
+    }
+
+    Rgb trace(int x, int y, PixelSampler& sampler) const {
+        const Vec2 jitter = sampler.next_2d();
+        Vec3 dir = camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
+        Vec3 org = Vec3::Zero();
+        Rgb L = Rgb::Zero(), beta = Rgb::Ones();
+        double prev_pdf = 0.0;
+        Vec3 prev_p = Vec3::Zero();
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+
+        for (int depth = 0;; ++depth) {
+            RTCRayHit rh;
+            init_ray(rh.ray, org, dir, std::numeric_limits<float>::infinity(),
+                     kSolidMask | kLightMask);
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene_.scene(), &ctx, &rh);
+
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                if (depth == 0) {
+                    L += background(dir, x, y);
+                } else {
+                    const double w = prev_pdf > 0
+                                         ? power_heuristic(prev_pdf, lights_.pdf_environment(dir))
+                                         : 1.0;
+                    L += beta.cwiseProduct(env_.radiance(dir)) * float(w);
+                }
+                break;
+            }
+            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {  // a rectangle light
+                const int rect = int(rh.hit.geomID - scene_.first_light_geom());
+                const Rgb Le = lights_.rect_radiance(rect, dir);
+                const double w = depth == 0 || prev_pdf <= 0
+                                     ? 1.0
+                                     : power_heuristic(prev_pdf, lights_.pdf_rect(rect, prev_p, dir,
+                                                                                  rh.ray.tfar));
+                L += beta.cwiseProduct(Le) * float(w);
+                break;
+            }
+
+            const int inst_id = int(rh.hit.instID[0]);
+            const RenderInstance& inst = scene_.instances()[inst_id];
+            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+            auto hit = inst.shape->refine_hit(model_from_cam * org, model_from_cam.R * dir,
+                                              int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
+            if (!hit) break;
+            const ShadingPoint sp = shade(*inst.shape, *hit, inst.cam_from_model);
+
+            if (sp.emission.maxCoeff() > 0) {
+                const double w =
+                    depth == 0 || prev_pdf <= 0
+                        ? 1.0
+                        : power_heuristic(prev_pdf, lights_.pdf_emissive(inst_id, hit->prim, prev_p,
+                                                                         dir, hit->t, sp.ng));
+                L += beta.cwiseProduct(sp.emission) * float(w);
+            }
+            if (depth + 1 >= settings_.max_depth) break;
+
+            const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -dir);
+
+            // Next-event estimation.
+            const double u_light = sampler.next_1d();
+            const Vec2 u_light2 = sampler.next_2d();
+            LightSample ls;
+            if (lights_.sample(sp.p, u_light, u_light2, &ls)) {
+                const Rgb f = bsdf.eval(ls.wi);
+                if (f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0) {
+                    RTCRay shadow;
+                    const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
+                    const float tfar = std::isfinite(ls.distance)
+                                           ? float(ls.distance * (1.0 - 1e-5))
+                                           : std::numeric_limits<float>::infinity();
+                    init_ray(shadow, o, ls.wi, tfar, kSolidMask);
+                    rtcOccluded1(scene_.scene(), &ctx, &shadow);
+                    if (shadow.tfar >= 0) {
+                        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
+                        L += beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
+                    }
+                }
+            }
+
+            // Continue the path by sampling the BSDF.
+            const double u_lobe = sampler.next_1d();
+            const Vec2 u_dir = sampler.next_2d();
+            const double u_rr = sampler.next_1d();
+            BsdfSample bs;
+            if (!bsdf.sample(u_lobe, u_dir, &bs)) break;
+            beta = beta.cwiseProduct(bs.weight);
+            prev_pdf = bs.pdf;
+            prev_p = sp.p;
+            org = offset_origin(sp.p, sp.ng, bs.wi);
+            dir = bs.wi;
+            if (depth + 1 >= settings_.rr_start_depth) {
+                const float q = std::max(0.05f, 1.0f - beta.maxCoeff());
+                if (u_rr < q) break;
+                beta /= (1.0f - q);
+            }
+            if (!beta.allFinite() || beta.maxCoeff() <= 0) break;
+        }
+        return L;
+    }
+
+  private:
+    const FrameScene& scene_;
+    const Camera& cam_;
+    const LightSet& lights_;
+    const Environment& env_;
+    const Background& bg_;
+    const RenderSettings& settings_;
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> RgbImage::srgb8() const {
+    std::vector<std::uint8_t> out(linear.size() * 3);
+    for (size_t i = 0; i < linear.size(); ++i)
+        for (int c = 0; c < 3; ++c) out[3 * i + c] = encode_srgb8(linear[i][c]);
+    return out;
+}
+
+RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSet& lights,
+                    const Environment& environment, const Background& background,
+                    const RenderSettings& settings) {
+    const int W = camera.width, H = camera.height;
+    if (W <= 0 || H <= 0) throw Error("camera", "image size must be positive");
+    if (!(camera.fx() > 0) || !(camera.fy() > 0) || !camera.K.allFinite())
+        throw Error("camera", "focal lengths must be positive and finite");
+    if (settings.spp < 1) throw Error("render", "samples per pixel must be at least 1");
+    if (settings.max_depth < 1) throw Error("render", "max depth must be at least 1");
+    if (background.kind == Background::Kind::Image &&
+        (!background.image || background.image->size() != size_t(W) * H))
+        throw Error("render", "background image does not match the frame size");
+
+    RgbImage img;
+    img.width = W;
+    img.height = H;
+    img.linear.assign(size_t(W) * H, Rgb::Zero());
+    const std::vector<std::uint8_t> covered = coverage(scene, camera);
+    const PathTracer tracer(scene, camera, lights, environment, background, settings);
+    const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
+
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
+        for (int tile = range.begin(); tile != range.end(); ++tile) {
+            const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
+            for (int y = ty; y < std::min(H, ty + kTile); ++y)
+                for (int x = tx; x < std::min(W, tx + kTile); ++x) {
+                    const size_t p = size_t(y) * W + x;
+                    const std::uint64_t key =
+                        hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples),
+                                   settings.frame_key, std::uint64_t(x), std::uint64_t(y)});
+                    Rgb sum = Rgb::Zero();
+                    if (!covered[p] && background.kind != Background::Kind::Environment) {
+                        // Nothing but the background can be seen here: exact without sampling.
+                        img.linear[p] = tracer.background(Vec3::UnitZ(), x, y);
+                        continue;
+                    }
+                    for (int s = 0; s < settings.spp; ++s) {
+                        PixelSampler sampler(key, std::uint32_t(s));
+                        // Uncovered pixels see the environment only: look it up, trace nothing.
+                        Rgb L = covered[p] ? tracer.trace(x, y, sampler)
+                                           : tracer.trace_background(x, y, sampler);
+                        if (L.allFinite()) sum += L;  // a NaN sample counts as black
+                    }
+                    img.linear[p] = sum / float(settings.spp);
+                }
+        }
+    });
+    return img;
+}
+
+}  // namespace ov9d

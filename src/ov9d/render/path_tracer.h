@@ -1,0 +1,47 @@
+// The RGB pass: unidirectional path tracing with next-event estimation and multiple importance
+// sampling (power heuristic), Russian roulette, a box pixel filter. Each pixel's samples depend
+// only on (seed, frame key, pixel, sample), and tiles run in parallel on oneTBB, so any thread
+// count gives the same bytes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ov9d/core/camera.h"
+#include "ov9d/render/color.h"
+#include "ov9d/render/environment.h"
+#include "ov9d/render/frame_scene.h"
+#include "ov9d/render/lights.h"
+
+namespace ov9d {
+
+struct RenderSettings {
+    int spp = 64;
+    int max_depth = 8;       // surface interactions per path
+    int rr_start_depth = 3;  // Russian roulette from this bounce on
+    std::uint64_t seed = 0;
+    std::uint64_t frame_key = 0;  // distinguishes frames that share a seed
+};
+
+// What camera rays that leave the scene see: the environment itself, a constant colour, or an
+// image (linear RGB, the frame's size, row 0 at the top).
+struct Background {
+    enum class Kind { Environment, Constant, Image } kind = Kind::Environment;
+    Rgb color = Rgb::Zero();
+    const std::vector<Rgb>* image = nullptr;
+};
+
+struct RgbImage {
+    int width = 0;
+    int height = 0;
+    std::vector<Rgb> linear;  // row-major, row 0 at the top
+
+    // 8-bit sRGB, 3 channels interleaved.
+    std::vector<std::uint8_t> srgb8() const;
+};
+
+RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSet& lights,
+                    const Environment& environment, const Background& background,
+                    const RenderSettings& settings);
+
+}  // namespace ov9d

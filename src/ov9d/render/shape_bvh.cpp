@@ -1,0 +1,189 @@
+#include "ov9d/render/shape_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ov9d/core/error.h"
+
+namespace ov9d {
+namespace {
+
+const std::vector<Texture>& no_textures() {
+    static const std::vector<Texture> none;
+    return none;
+}
+
+}  // namespace
+
+ShapeBvh::ShapeBvh(const EmbreeDevice& device, const Mesh& mesh) : mesh_(&mesh) {
+    if (mesh.triangles.empty()) throw Error(mesh.source, "mesh has no triangles to render");
+    scene_ = rtcNewScene(device.get());
+    // Embree runs a context filter inside the instanced scene, so that scene needs the flag.
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Embree reads vertices 16 bytes at a time: the buffer gets one float of padding at the end.
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
+    if (!vertices || !indices) {
+        rtcReleaseGeometry(geom);
+        device.check("cannot allocate the BVH of " + mesh.source);
+    }
+    bbox_min_ = Vec3::Constant(std::numeric_limits<double>::infinity());
+    bbox_max_ = -bbox_min_;
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const Eigen::Vector3f& p = mesh.positions[i];
+        if (!p.allFinite()) {
+            rtcReleaseGeometry(geom);
+            throw Error(mesh.source, "vertex " + std::to_string(i) + " is not finite");
+        }
+        vertices[3 * i + 0] = p.x();
+        vertices[3 * i + 1] = p.y();
+        vertices[3 * i + 2] = p.z();
+        bbox_min_ = bbox_min_.cwiseMin(p.cast<double>());
+        bbox_max_ = bbox_max_.cwiseMax(p.cast<double>());
+    }
+    const int n = static_cast<int>(mesh.positions.size());
+    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const Eigen::Vector3i& tri = mesh.triangles[i];
+        for (int k = 0; k < 3; ++k) {
+            if (tri[k] < 0 || tri[k] >= n) {
+                rtcReleaseGeometry(geom);
+                throw Error(mesh.source, "triangle " + std::to_string(i) + " has vertex index " +
+                                             std::to_string(tri[k]) + " out of range");
+            }
+            indices[3 * i + k] = static_cast<unsigned>(tri[k]);
+        }
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(scene_, geom, 0);
+    rtcReleaseGeometry(geom);
+    finish(device);
+}
+
+ShapeBvh::ShapeBvh(const EmbreeDevice& device, double radius_mm, const Material& material)
+    : radius_mm_(radius_mm), sphere_materials_{material} {
+    if (!(radius_mm > 0) || !std::isfinite(radius_mm))
+        throw Error("sphere", "radius must be a positive number");
+    scene_ = rtcNewScene(device.get());
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* point = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+    point[0] = point[1] = point[2] = 0.0f;
+    point[3] = static_cast<float>(radius_mm);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(scene_, geom, 0);
+    rtcReleaseGeometry(geom);
+    bbox_min_ = Vec3::Constant(-radius_mm);
+    bbox_max_ = Vec3::Constant(radius_mm);
+    finish(device);
+}
+
+void ShapeBvh::finish(const EmbreeDevice& device) {
+    rtcCommitScene(scene_);
+    device.check("cannot build a BVH");
+}
+
+ShapeBvh::~ShapeBvh() {
+    if (scene_) rtcReleaseScene(scene_);
+}
+
+const std::vector<Material>& ShapeBvh::materials() const {
+    return mesh_ ? mesh_->materials : sphere_materials_;
+}
+
+const std::vector<Texture>& ShapeBvh::textures() const {
+    return mesh_ ? mesh_->textures : no_textures();
+}
+
+std::optional<SurfaceHit> ShapeBvh::refine_hit(const Vec3& o, const Vec3& d, int prim, float u,
+                                               float v, double t_hint) const {
+    SurfaceHit hit;
+    hit.prim = prim;
+    if (!mesh_) {
+        // |o + t d|² = r²: the nearer root in front of the origin, in double precision.
+        const double a = d.squaredNorm(), b = o.dot(d),
+                     c = o.squaredNorm() - radius_mm_ * radius_mm_;
+        const double disc = b * b - a * c;
+        if (disc < 0) return std::nullopt;
+        const double sq = std::sqrt(disc);
+        // Numerically stable roots: q = −(b + sign(b)·√disc).
+        const double q = -(b + std::copysign(sq, b));
+        double t0 = q / a, t1 = c / q;
+        if (t0 > t1) std::swap(t0, t1);
+        double t = t0 > 0 ? t0 : t1;
+        if (!(t > 0)) return std::nullopt;
+        hit.t = t;
+        hit.p_model = o + t * d;
+        hit.ng_model = hit.p_model.normalized();
+        hit.ns_model = hit.ng_model;
+        // Spherical UVs, for completeness: u around z, v from the pole.
+        const Vec3& n = hit.ng_model;
+        hit.uv = Eigen::Vector2f(float(0.5 + std::atan2(n.y(), n.x()) / (2 * M_PI)),
+                                 float(std::acos(std::clamp(n.z(), -1.0, 1.0)) / M_PI));
+        hit.dpdu_model = Vec3(-n.y(), n.x(), 0.0);
+        hit.dpdv_model = n.cross(hit.dpdu_model);
+        hit.material = 0;
+        return hit;
+    }
+
+    const Eigen::Vector3i& tri = mesh_->triangles[prim];
+    const Vec3 p0 = mesh_->positions[tri[0]].cast<double>();
+    const Vec3 p1 = mesh_->positions[tri[1]].cast<double>();
+    const Vec3 p2 = mesh_->positions[tri[2]].cast<double>();
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const Vec3 ng = e1.cross(e2);
+    double b1 = u, b2 = v, t = t_hint;
+    // Möller–Trumbore in double; fall back to Embree's barycentrics on a near-parallel ray.
+    const Vec3 pvec = d.cross(e2);
+    const double det = e1.dot(pvec);
+    if (std::abs(det) > 1e-300) {
+        const double inv = 1.0 / det;
+        const Vec3 tvec = o - p0;
+        const Vec3 qvec = tvec.cross(e1);
+        b1 = tvec.dot(pvec) * inv;
+        b2 = d.dot(qvec) * inv;
+        t = e2.dot(qvec) * inv;
+        // Embree's watertight float test can accept an edge graze the double test rejects by a
+        // hair; clamp onto the triangle then, keeping the plane's exact t.
+        if (b1 < 0 || b2 < 0 || b1 + b2 > 1) {
+            b1 = std::clamp(b1, 0.0, 1.0);
+            b2 = std::clamp(b2, 0.0, 1.0 - b1);
+        }
+    }
+    if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+    const double b0 = 1.0 - b1 - b2;
+    hit.t = t;
+    hit.p_model = o + t * d;
+    const double ng_len = ng.norm();
+    hit.ng_model = ng_len > 0 ? Vec3(ng / ng_len) : Vec3::UnitZ();
+    hit.ns_model = hit.ng_model;
+    if (mesh_->has_normals()) {
+        const Eigen::Vector3f* n = &mesh_->corner_normals[3 * size_t(prim)];
+        Vec3 ns = b0 * n[0].cast<double>() + b1 * n[1].cast<double>() + b2 * n[2].cast<double>();
+        if (ns.squaredNorm() > 1e-24 && ns.allFinite()) hit.ns_model = ns.normalized();
+    }
+    if (mesh_->has_uvs()) {
+        const Eigen::Vector2f* uv = &mesh_->corner_uvs[3 * size_t(prim)];
+        hit.uv = float(b0) * uv[0] + float(b1) * uv[1] + float(b2) * uv[2];
+        // dp/du from the UV parametrisation of the triangle, for tangent-space normal maps.
+        const Eigen::Vector2d duv1 = (uv[1] - uv[0]).cast<double>();
+        const Eigen::Vector2d duv2 = (uv[2] - uv[0]).cast<double>();
+        const double uv_det = duv1.x() * duv2.y() - duv1.y() * duv2.x();
+        if (std::abs(uv_det) > 1e-20) {
+            hit.dpdu_model = (duv2.y() * e1 - duv1.y() * e2) / uv_det;
+            hit.dpdv_model = (duv1.x() * e2 - duv2.x() * e1) / uv_det;
+        }
+    }
+    hit.material = mesh_->triangle_materials.empty() ? 0 : mesh_->triangle_materials[prim];
+    if (hit.material < 0 || hit.material >= int(mesh_->materials.size())) hit.material = 0;
+    return hit;
+}
+
+}  // namespace ov9d

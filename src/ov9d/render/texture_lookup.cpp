@@ -1,0 +1,72 @@
+#include "ov9d/render/texture_lookup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ov9d/render/color.h"
+
+namespace ov9d {
+namespace {
+
+int wrap_index(int i, int n, WrapMode mode) {
+    switch (mode) {
+        case WrapMode::Clamp:
+            return i < 0 ? 0 : (i >= n ? n - 1 : i);
+        case WrapMode::Mirror: {
+            int period = 2 * n;
+            int m = ((i % period) + period) % period;
+            return m < n ? m : period - 1 - m;
+        }
+        case WrapMode::Repeat:
+        default:
+            return ((i % n) + n) % n;
+    }
+}
+
+template <bool Srgb>
+Eigen::Vector4f texel(const Texture& tex, int x, int y) {
+    const std::uint8_t* p = &tex.texels[(size_t(y) * tex.width + x) * tex.channels];
+    Eigen::Vector4f v(0, 0, 0, 1);
+    auto decode = [](std::uint8_t c) { return Srgb ? srgb8_to_linear(c) : c / 255.0f; };
+    if (tex.channels <= 2) {
+        float g = decode(p[0]);
+        v = Eigen::Vector4f(g, g, g, tex.channels == 2 ? p[1] / 255.0f : 1.0f);
+    } else {
+        for (int c = 0; c < 3; ++c) v[c] = decode(p[c]);
+        if (tex.channels >= 4) v[3] = p[3] / 255.0f;
+    }
+    return v;
+}
+
+template <bool Srgb>
+Eigen::Vector4f bilinear(const Texture& tex, const Eigen::Vector2f& uv, WrapMode wrap) {
+    if (tex.width <= 0 || tex.height <= 0 || tex.channels <= 0 ||
+        tex.texels.size() < size_t(tex.width) * tex.height * tex.channels)
+        return Eigen::Vector4f(1, 1, 1, 1);
+    if (!uv.allFinite()) return texel<Srgb>(tex, 0, 0);
+    // Texel centres sit at (i + 0.5) / size.
+    const double fx = double(uv.x()) * tex.width - 0.5, fy = double(uv.y()) * tex.height - 0.5;
+    const double x0f = std::floor(fx), y0f = std::floor(fy);
+    const float ax = float(fx - x0f), ay = float(fy - y0f);
+    // Huge UVs would overflow int; wrap them into range first (repeat-equivalent for all modes
+    // is wrong for clamp, so clamp those to the edges).
+    auto to_int = [](double v) { return int(std::clamp(v, -1.0e9, 1.0e9)); };
+    const int x0 = to_int(x0f), y0 = to_int(y0f);
+    const int xa = wrap_index(x0, tex.width, wrap), xb = wrap_index(x0 + 1, tex.width, wrap);
+    const int ya = wrap_index(y0, tex.height, wrap), yb = wrap_index(y0 + 1, tex.height, wrap);
+    return (1 - ay) * ((1 - ax) * texel<Srgb>(tex, xa, ya) + ax * texel<Srgb>(tex, xb, ya)) +
+           ay * ((1 - ax) * texel<Srgb>(tex, xa, yb) + ax * texel<Srgb>(tex, xb, yb));
+}
+
+}  // namespace
+
+Eigen::Vector4f texture_bilinear(const Texture& tex, const Eigen::Vector2f& uv, WrapMode wrap) {
+    return bilinear<false>(tex, uv, wrap);
+}
+
+Eigen::Vector4f texture_bilinear_srgb(const Texture& tex, const Eigen::Vector2f& uv,
+                                      WrapMode wrap) {
+    return bilinear<true>(tex, uv, wrap);
+}
+
+}  // namespace ov9d
