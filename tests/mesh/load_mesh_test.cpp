@@ -254,7 +254,8 @@ std::string base64(const std::string& bytes) {
 // that translates by (10, 0, 0) and a child node with `child_transform` (glTF JSON members).
 // `image_uri` is the texture's uri, or a whole JSON image object if it starts with '{'.
 std::string write_triangle_gltf(const TempDir& dir, const std::string& child_transform,
-                                const std::string& image_uri, int index_value = 2) {
+                                const std::string& image_uri, int index_value = 2,
+                                const std::string& textures = R"([{"source": 0}])") {
     std::string buffer;
     append<float>(&buffer, {0, 0, 0, 1, 0, 0, 0, 1, 0});                    // 36 bytes positions
     append<float>(&buffer, {0.1f, 0.1f, 0.9f, 0.1f, 0.1f, 0.9f});           // 24 bytes uvs
@@ -270,7 +271,8 @@ std::string write_triangle_gltf(const TempDir& dir, const std::string& child_tra
   "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
                  "baseColorFactor": [1, 0.5, 0.25, 1], "metallicFactor": 0.25,
                  "roughnessFactor": 0.75}}],
-  "textures": [{"source": 0}],
+  "textures": )" + textures + R"(,
+  "samplers": [{"wrapS": 33071, "wrapT": 33648}],
   "images": [)" + (image_uri[0] == '{' ? image_uri : "{\"uri\": \"" + image_uri + "\"}") +
                              R"(],
   "buffers": [{"byteLength": 68, "uri": "data:application/octet-stream;base64,)" +
@@ -308,6 +310,20 @@ TEST(MeshTexture, GltfUvsAndExternalTexture) {
     EXPECT_TRUE(m.base_color_factor.isApprox(Eigen::Vector4f(1, 0.5f, 0.25f, 1)));
     EXPECT_FLOAT_EQ(m.metallic, 0.25f);
     EXPECT_FLOAT_EQ(m.roughness, 0.75f);
+}
+
+TEST(MeshTexture, GltfSamplerWrapModesReachTheTexture) {
+    TempDir dir;
+    write_quadrant_png(dir.file("quadrants.png"));
+    // Texture 0 has sampler 0 (clamp in u, mirror in v); without a sampler glTF repeats.
+    Mesh with = load_mesh(
+        write_triangle_gltf(dir, "", "quadrants.png", 2, R"([{"source": 0, "sampler": 0}])"));
+    ASSERT_EQ(with.textures.size(), 1u);
+    EXPECT_EQ(with.textures[0].wrap_u, TextureWrap::Clamp);
+    EXPECT_EQ(with.textures[0].wrap_v, TextureWrap::Mirror);
+    Mesh without = load_mesh(write_triangle_gltf(dir, "", "quadrants.png"));
+    EXPECT_EQ(without.textures[0].wrap_u, TextureWrap::Repeat);
+    EXPECT_EQ(without.textures[0].wrap_v, TextureWrap::Repeat);
 }
 
 TEST(MeshTexture, GltfMirroringNodeKeepsFacesOutward) {

@@ -59,7 +59,7 @@ class GltfReader {
     const std::string& path_;
     MeshBuilder builder_;
     std::map<int, int> material_of_;  // glTF material (-1 = none) -> Mesh material
-    std::map<int, int> texture_of_;   // glTF image -> Mesh texture (-1 = failed)
+    std::map<int, int> texture_of_;   // glTF texture -> Mesh texture (-1 = failed)
 };
 
 Eigen::Matrix4d local_transform(const tinygltf::Node& node) {
@@ -177,6 +177,18 @@ std::vector<double> GltfReader::read_accessor(int index, int components, const c
     return values;
 }
 
+// glTF's sampler constants (the OpenGL enums).
+TextureWrap gltf_wrap(int mode) {
+    switch (mode) {
+        case 33071:
+            return TextureWrap::Clamp;  // CLAMP_TO_EDGE
+        case 33648:
+            return TextureWrap::Mirror;  // MIRRORED_REPEAT
+        default:
+            return TextureWrap::Repeat;  // REPEAT (10497) and anything unknown
+    }
+}
+
 int GltfReader::texture_index(int gltf_texture) {
     if (gltf_texture < 0) return -1;
     if (std::size_t(gltf_texture) >= model_.textures.size()) {
@@ -190,7 +202,8 @@ int GltfReader::texture_index(int gltf_texture) {
                         "untextured");
         return -1;
     }
-    auto found = texture_of_.find(image);
+    // Keyed by texture, not image: two textures may share an image with different samplers.
+    auto found = texture_of_.find(gltf_texture);
     if (found != texture_of_.end()) return found->second;
 
     const tinygltf::Image& img = model_.images[image];
@@ -221,12 +234,17 @@ int GltfReader::texture_index(int gltf_texture) {
     }
     int index = -1;
     if (texture) {
+        const int sampler = model_.textures[gltf_texture].sampler;
+        if (sampler >= 0 && std::size_t(sampler) < model_.samplers.size()) {
+            texture->wrap_u = gltf_wrap(model_.samplers[sampler].wrapS);
+            texture->wrap_v = gltf_wrap(model_.samplers[sampler].wrapT);
+        }
         builder_.mesh().textures.push_back(std::move(*texture));
         index = static_cast<int>(builder_.mesh().textures.size()) - 1;
     } else {
         warn(path_, "texture '" + source + "': " + why + "; rendering untextured");
     }
-    texture_of_.emplace(image, index);
+    texture_of_.emplace(gltf_texture, index);
     return index;
 }
 

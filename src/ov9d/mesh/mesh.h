@@ -11,8 +11,13 @@ namespace ov9d {
 
 // Texels as stored in the file (8-bit per channel, row 0 = top of the image as decoded by
 // OpenImageIO). Colour textures are sRGB-encoded; the renderer decodes them.
+// How lookups outside [0, 1] wrap (glTF sampler's wrapS / wrapT; repeat elsewhere).
+enum class TextureWrap { Repeat, Clamp, Mirror };
+
 struct Texture {
     std::string source;  // file path, or "<mesh>#image<N>" for embedded images
+    TextureWrap wrap_u = TextureWrap::Repeat;
+    TextureWrap wrap_v = TextureWrap::Repeat;
     int width = 0;
     int height = 0;
     int channels = 0;                  // 1..4

@@ -8,16 +8,16 @@
 namespace ov9d {
 namespace {
 
-int wrap_index(int i, int n, WrapMode mode) {
+int wrap_index(int i, int n, TextureWrap mode) {
     switch (mode) {
-        case WrapMode::Clamp:
+        case TextureWrap::Clamp:
             return i < 0 ? 0 : (i >= n ? n - 1 : i);
-        case WrapMode::Mirror: {
+        case TextureWrap::Mirror: {
             int period = 2 * n;
             int m = ((i % period) + period) % period;
             return m < n ? m : period - 1 - m;
         }
-        case WrapMode::Repeat:
+        case TextureWrap::Repeat:
         default:
             return ((i % n) + n) % n;
     }
@@ -39,7 +39,7 @@ Eigen::Vector4f texel(const Texture& tex, int x, int y) {
 }
 
 template <bool Srgb>
-Eigen::Vector4f bilinear(const Texture& tex, const Eigen::Vector2f& uv, WrapMode wrap) {
+Eigen::Vector4f bilinear(const Texture& tex, const Eigen::Vector2f& uv) {
     if (tex.width <= 0 || tex.height <= 0 || tex.channels <= 0 ||
         tex.texels.size() < size_t(tex.width) * tex.height * tex.channels)
         return Eigen::Vector4f(1, 1, 1, 1);
@@ -48,25 +48,25 @@ Eigen::Vector4f bilinear(const Texture& tex, const Eigen::Vector2f& uv, WrapMode
     const double fx = double(uv.x()) * tex.width - 0.5, fy = double(uv.y()) * tex.height - 0.5;
     const double x0f = std::floor(fx), y0f = std::floor(fy);
     const float ax = float(fx - x0f), ay = float(fy - y0f);
-    // Huge UVs would overflow int; wrap them into range first (repeat-equivalent for all modes
-    // is wrong for clamp, so clamp those to the edges).
+    // Huge UVs would overflow int: clamp the index far outside, where every mode is defined.
     auto to_int = [](double v) { return int(std::clamp(v, -1.0e9, 1.0e9)); };
     const int x0 = to_int(x0f), y0 = to_int(y0f);
-    const int xa = wrap_index(x0, tex.width, wrap), xb = wrap_index(x0 + 1, tex.width, wrap);
-    const int ya = wrap_index(y0, tex.height, wrap), yb = wrap_index(y0 + 1, tex.height, wrap);
+    const int xa = wrap_index(x0, tex.width, tex.wrap_u);
+    const int xb = wrap_index(x0 + 1, tex.width, tex.wrap_u);
+    const int ya = wrap_index(y0, tex.height, tex.wrap_v);
+    const int yb = wrap_index(y0 + 1, tex.height, tex.wrap_v);
     return (1 - ay) * ((1 - ax) * texel<Srgb>(tex, xa, ya) + ax * texel<Srgb>(tex, xb, ya)) +
            ay * ((1 - ax) * texel<Srgb>(tex, xa, yb) + ax * texel<Srgb>(tex, xb, yb));
 }
 
 }  // namespace
 
-Eigen::Vector4f texture_bilinear(const Texture& tex, const Eigen::Vector2f& uv, WrapMode wrap) {
-    return bilinear<false>(tex, uv, wrap);
+Eigen::Vector4f texture_bilinear(const Texture& tex, const Eigen::Vector2f& uv) {
+    return bilinear<false>(tex, uv);
 }
 
-Eigen::Vector4f texture_bilinear_srgb(const Texture& tex, const Eigen::Vector2f& uv,
-                                      WrapMode wrap) {
-    return bilinear<true>(tex, uv, wrap);
+Eigen::Vector4f texture_bilinear_srgb(const Texture& tex, const Eigen::Vector2f& uv) {
+    return bilinear<true>(tex, uv);
 }
 
 }  // namespace ov9d

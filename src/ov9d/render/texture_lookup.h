@@ -8,15 +8,12 @@
 
 namespace ov9d {
 
-enum class WrapMode { Repeat, Clamp, Mirror };
-
-// The texel values in [0, 1] (no colour decoding), 4 channels (missing ones: 0, alpha 1).
-Eigen::Vector4f texture_bilinear(const Texture& tex, const Eigen::Vector2f& uv,
-                                 WrapMode wrap = WrapMode::Repeat);
+// The texel values in [0, 1] (no colour decoding), 4 channels (grey fills RGB, alpha 1 when
+// missing), wrapping as the texture says.
+Eigen::Vector4f texture_bilinear(const Texture& tex, const Eigen::Vector2f& uv);
 
 // Base colour: sRGB-decoded to linear before filtering (filtering encoded values would darken
 // edges); alpha stays linear.
-Eigen::Vector4f texture_bilinear_srgb(const Texture& tex, const Eigen::Vector2f& uv,
-                                      WrapMode wrap = WrapMode::Repeat);
+Eigen::Vector4f texture_bilinear_srgb(const Texture& tex, const Eigen::Vector2f& uv);
 
 }  // namespace ov9d

@@ -1,0 +1,175 @@
+// Lights against closed forms: a rectangle's and a point light's irradiance on a Lambert plane,
+// and the environment's importance sampling density.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ov9d/core/error.h"
+#include "ov9d/core/rng.h"
+#include "ov9d/render/embree_device.h"
+#include "ov9d/render/environment.h"
+#include "ov9d/render/gt_passes.h"
+#include "ov9d/render/path_tracer.h"
+#include "ov9d/render/shape_bvh.h"
+#include "render_test_util.h"
+
+namespace ov9d {
+namespace {
+
+// Irradiance from a uniform Lambertian rectangle of radiance L at a point under one of its
+// corners, facing it, at height h, with sides a and b (the classic form factor).
+double corner_irradiance(double L, double a, double b, double h) {
+    const double ra = std::sqrt(a * a + h * h), rb = std::sqrt(b * b + h * h);
+    return 0.5 * L * (a / ra * std::atan(b / ra) + b / rb * std::atan(a / rb));
+}
+
+// A white Lambert floor (z = 0 in its model frame) seen from above; returns the linear radiance
+// of the centre pixel and the camera-frame point it sees.
+struct FloorShot {
+    Rgb centre;
+    Vec3 p_cam;
+};
+
+FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<PointLight>& points,
+                      int spp) {
+    EmbreeDevice device;
+    Mesh floor = test::square_mesh(4000);
+    floor.materials[0].specular_weight = 0.0f;  // Lambert only
+    floor.materials[0].base_color_factor = Eigen::Vector4f(1, 1, 1, 1);
+    ShapeBvh shape(device, floor);
+    // Camera looks straight at the floor 1000 mm away; the floor's normal faces the camera.
+    const RigidTransform cam_from_floor{axis_angle(Vec3::UnitX(), M_PI), Vec3(0, 0, 1000)};
+    FrameScene scene(device, {{&shape, cam_from_floor, false}}, rects);
+    const Environment black;
+    const LightSet lights(scene, points, black);
+    Camera cam = test::small_camera(33, 33);
+    cam.K << 300, 0, 16.5, 0, 300, 16.5, 0, 0, 1;
+    RenderSettings settings;
+    settings.spp = spp;
+    settings.max_depth = 2;  // direct light only: the floor cannot see itself
+    RgbImage img = render_rgb(scene, cam, lights, black, Background{}, settings);
+    return {img.linear[16 * 33 + 16], Vec3(0, 0, 1000)};
+}
+
+TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
+    // A 400 × 600 mm light 300 mm in front of the floor, off to the side so it does not hide
+    // the centre pixel: x in [100, 500], y in [−300, 300], facing the floor (edge_u × edge_v =
+    // +z, away from the camera).
+    RectLight light;
+    light.corner = Vec3(100, -300, 700);
+    light.edge_u = Vec3(400, 0, 0);
+    light.edge_v = Vec3(0, 600, 0);
+    light.radiance = Rgb(2, 2, 2);
+    FloorShot shot = shoot_floor({light}, {}, 256);
+    // The point (0, 0, 1000) sees the light at height h = 300; by superposition of corner
+    // rectangles: [0,500]×[−300,300] minus [0,100]×[−300,300].
+    const double h = 300, L = 2;
+    const double E = 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
+    const double expected = E / M_PI;  // Lambert, albedo 1
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
+}
+
+TEST(Lights, PointLightIsIntensityCosOverDistanceSquared) {
+    const Vec3 pos(300, -200, 600);  // camera frame; the floor point is (0, 0, 1000)
+    const Rgb intensity(4e5f, 2e5f, 1e5f);
+    FloorShot shot = shoot_floor({}, {{pos, intensity}}, 4);
+    const Vec3 d = pos - shot.p_cam;
+    const double cos_theta = d.normalized().dot(Vec3(0, 0, -1));  // floor normal faces −z
+    for (int c = 0; c < 3; ++c) {
+        const double expected = intensity[c] * cos_theta / d.squaredNorm() / M_PI;
+        // The pixel averages over its 3.3 mm footprint: 0.1% of spread.
+        EXPECT_NEAR(shot.centre[c], expected, 2e-3 * expected) << c;
+    }
+}
+
+TEST(Lights, ZeroPowerLightsGiveBlackNotNan) {
+    RectLight dark;
+    dark.corner = Vec3(100, -300, 700);
+    dark.edge_u = Vec3(400, 0, 0);
+    dark.edge_v = Vec3(0, 600, 0);
+    dark.radiance = Rgb::Zero();
+    FloorShot shot = shoot_floor({dark}, {{Vec3(0, 0, 500), Rgb::Zero()}}, 4);
+    EXPECT_TRUE(shot.centre.allFinite());
+    EXPECT_EQ(shot.centre, Rgb::Zero());
+}
+
+TEST(Lights, NegativeOrNonFiniteLightsAreErrors) {
+    EmbreeDevice device;
+    ShapeBvh sphere(device, 10.0, Material{});
+    RectLight bad;
+    bad.radiance = Rgb(-1, 0, 0);
+    FrameScene scene(device, {{&sphere, {Mat3::Identity(), Vec3(0, 0, 100)}, false}}, {bad});
+    const Environment black;
+    EXPECT_THROW(LightSet(scene, {}, black), Error);
+    FrameScene plain(device, {{&sphere, {Mat3::Identity(), Vec3(0, 0, 100)}, false}});
+    EXPECT_THROW(LightSet(plain, {{Vec3(0, 0, std::nan("")), Rgb(1, 1, 1)}}, black), Error);
+    RectLight flat;
+    flat.edge_v = flat.edge_u;  // zero area
+    EXPECT_THROW(
+        FrameScene(device, {{&sphere, {Mat3::Identity(), Vec3(0, 0, 100)}, false}}, {flat}), Error);
+}
+
+// A 64 × 32 lat-long map: dim sky with one bright texel.
+Environment spot_environment(const Mat3& env_from_cam) {
+    std::vector<Rgb> texels(64 * 32, Rgb(0.1f, 0.1f, 0.1f));
+    texels[10 * 64 + 40] = Rgb(500, 400, 300);
+    return Environment(texels, 64, 32, Rgb(1, 1, 1), env_from_cam);
+}
+
+TEST(Environment, DensityIntegratesToOneAndMatchesSampledDirections) {
+    const Environment env = spot_environment(axis_angle(Vec3(1, 1, 0), 0.7));
+    // ∫ pdf dω over a fine grid in (θ, φ).
+    double integral = 0;
+    const int n_theta = 400, n_phi = 800;
+    for (int i = 0; i < n_theta; ++i)
+        for (int j = 0; j < n_phi; ++j) {
+            const double theta = M_PI * (i + 0.5) / n_theta, phi = 2 * M_PI * (j + 0.5) / n_phi;
+            const Vec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                         std::cos(theta));
+            integral += env.pdf(d) * std::sin(theta) * (M_PI / n_theta) * (2 * M_PI / n_phi);
+        }
+    EXPECT_NEAR(integral, 1.0, 0.01);
+
+    // Importance-sampled estimate of ∫ L dω against the texel sum, and pdf consistency.
+    double estimate = 0, exact = 0;
+    for (int y = 0; y < 32; ++y) {
+        const double theta0 = M_PI * y / 32, theta1 = M_PI * (y + 1) / 32;
+        const double solid_angle_per_texel = (std::cos(theta0) - std::cos(theta1)) * 2 * M_PI / 64;
+        for (int x = 0; x < 64; ++x)
+            exact += luminance(y == 10 && x == 40 ? Rgb(500, 400, 300) : Rgb(0.1f, 0.1f, 0.1f)) *
+                     solid_angle_per_texel;
+    }
+    Rng rng(11);
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+        Vec3 d;
+        Rgb L;
+        double pdf;
+        ASSERT_TRUE(env.sample(Vec2(rng.uniform(), rng.uniform()), &d, &L, &pdf));
+        ASSERT_NEAR(d.norm(), 1.0, 1e-9);
+        ASSERT_NEAR(pdf, env.pdf(d), 1e-6 * pdf + 1e-9);
+        ASSERT_EQ(L, env.radiance(d));
+        estimate += luminance(L) / pdf;
+    }
+    estimate /= n;
+    EXPECT_NEAR(estimate, exact, 0.01 * exact);
+}
+
+TEST(Environment, LatLongConventionYUpRowZeroAtTheZenith) {
+    std::vector<Rgb> texels(8 * 4, Rgb::Zero());
+    texels[0 * 8 + 3] = Rgb(1, 0, 0);  // top row
+    texels[3 * 8 + 5] = Rgb(0, 1, 0);  // bottom row
+    const Environment env(texels, 8, 4, Rgb(1, 1, 1), Mat3::Identity());
+    // Straight up (+y, near the zenith, at u ≈ 3.5/8 → φ = (u − 0.5)·2π) is the top row's red.
+    const double phi_top = (3.5 / 8 - 0.5) * 2 * M_PI, theta_top = 0.5 / 4 * M_PI;
+    EXPECT_EQ(env.radiance(Vec3(std::sin(theta_top) * std::sin(phi_top), std::cos(theta_top),
+                                -std::sin(theta_top) * std::cos(phi_top))),
+              Rgb(1, 0, 0));
+    const double phi_bot = (5.5 / 8 - 0.5) * 2 * M_PI, theta_bot = 3.5 / 4 * M_PI;
+    EXPECT_EQ(env.radiance(Vec3(std::sin(theta_bot) * std::sin(phi_bot), std::cos(theta_bot),
+                                -std::sin(theta_bot) * std::cos(phi_bot))),
+              Rgb(0, 1, 0));
+}
+
+}  // namespace
+}  // namespace ov9d
