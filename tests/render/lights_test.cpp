@@ -1,6 +1,7 @@
 // Lights against closed forms: a rectangle's and a point light's irradiance on a Lambert plane,
 // and the environment's importance sampling density.
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,8 @@ struct FloorShot {
 };
 
 FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<PointLight>& points,
-                      int spp) {
+                      int spp, const Mesh* emitter = nullptr,
+                      const RigidTransform& cam_from_emitter = {}) {
     EmbreeDevice device;
     Mesh floor = test::square_mesh(4000);
     floor.materials[0].specular_weight = 0.0f;  // Lambert only
@@ -39,7 +41,13 @@ FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<Poi
     ShapeBvh shape(device, floor);
     // Camera looks straight at the floor 1000 mm away; the floor's normal faces the camera.
     const RigidTransform cam_from_floor{axis_angle(Vec3::UnitX(), M_PI), Vec3(0, 0, 1000)};
-    FrameScene scene(device, {{&shape, cam_from_floor, false}}, rects);
+    std::vector<RenderInstance> instances{{&shape, cam_from_floor, false}};
+    std::optional<ShapeBvh> emitter_shape;
+    if (emitter) {
+        emitter_shape.emplace(device, *emitter);
+        instances.push_back({&*emitter_shape, cam_from_emitter, true});
+    }
+    FrameScene scene(device, instances, rects);
     const Environment black;
     const LightSet lights(scene, points, black);
     Camera cam = test::small_camera(33, 33);
@@ -67,6 +75,18 @@ TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
     const double E = 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
     const double expected = E / M_PI;  // Lambert, albedo 1
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
+}
+
+TEST(Lights, EmissiveMeshIrradianceIsTheFormFactorToo) {
+    // The same 400 × 600 mm emitter as above, as an emissive mesh instance (two triangles).
+    Mesh panel = test::square_mesh(1.0);
+    panel.positions = {{100, -300, 0}, {500, -300, 0}, {500, 300, 0}, {100, 300, 0}};
+    panel.materials[0].emission = Eigen::Vector3f(2, 2, 2);
+    panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    FloorShot shot = shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)});
+    const double h = 300, L = 2;
+    const double E = 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
 }
 
 TEST(Lights, PointLightIsIntensityCosOverDistanceSquared) {

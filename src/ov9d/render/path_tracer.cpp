@@ -177,9 +177,12 @@ class PathTracer {
                 if (f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0) {
                     RTCRay shadow;
                     const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
-                    const float tfar = std::isfinite(ls.distance)
-                                           ? float(ls.distance * (1.0 - 1e-5))
-                                           : std::numeric_limits<float>::infinity();
+                    // Stop short of the light's own surface (an emissive mesh is solid), measured
+                    // from the offset origin, which sits nearer the light than sp.p.
+                    const float tfar =
+                        std::isfinite(ls.distance)
+                            ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
+                            : std::numeric_limits<float>::infinity();
                     init_ray(shadow, o, ls.wi, tfar, kSolidMask);
                     rtcOccluded1(scene_.scene(), &ctx, &shadow);
                     if (shadow.tfar >= 0) {
