@@ -13,4 +13,7 @@ using Action = std::function<int()>;
 // Registers `ov9d info` and stores its action in *action when it is the one chosen.
 void add_info_command(CLI::App& app, Action* action);
 
+// Registers the `ov9d render` group (`render frame`).
+void add_render_command(CLI::App& app, Action* action);
+
 }  // namespace ov9d::cli

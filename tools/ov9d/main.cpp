@@ -16,7 +16,8 @@ const char* kDescription =
     "Examples:\n"
     "  ov9d info examples/objects                 objects, sizes and diameters of a set\n"
     "  ov9d info --unit m tests/data/meshes/fuze.obj\n"
-    "  ov9d info --json datasets/oo3d9d_single    scenes, images and objects of a dataset\n";
+    "  ov9d info --json datasets/oo3d9d_single    scenes, images and objects of a dataset\n"
+    "  ov9d render frame --object tests/data/meshes/fuze.obj --unit m --out /tmp/fuze --spp 16\n";
 
 }  // namespace
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
 
     ov9d::cli::Action action;
     ov9d::cli::add_info_command(app, &action);
+    ov9d::cli::add_render_command(app, &action);
 
     try {
         app.parse(argc, argv);

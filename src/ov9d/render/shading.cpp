@@ -23,8 +23,11 @@ const Texture* texture_at(const ShapeBvh& shape, int index) {
 }  // namespace
 
 float roughness_from_phong_exponent(float ns) {
-    const float alpha = std::sqrt(2.0f / (std::max(ns, 0.0f) + 2.0f));
-    return std::sqrt(alpha);  // perceptual roughness: α = roughness²
+    return 1.0f - std::sqrt(std::clamp(ns, 0.0f, 1000.0f) / 1000.0f);
+}
+
+Rgb f0_from_mtl_specular(const Eigen::Vector3f& ks) {
+    return 0.08f * ks.cwiseMax(0.0f).cwiseMin(1.0f);
 }
 
 ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
@@ -54,7 +57,7 @@ ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
     sp.bsdf.f0 = gltf_f0(sp.bsdf.base_color, sp.bsdf.metallic);
     sp.bsdf.specular_weight = std::clamp(m.specular_weight, 0.0f, 1.0f);
     if (m.specular.maxCoeff() > 0.0f) {
-        sp.bsdf.f0 = m.specular.cwiseMax(0.0f).cwiseMin(1.0f);
+        sp.bsdf.f0 = f0_from_mtl_specular(m.specular);
         sp.bsdf.roughness = roughness_from_phong_exponent(m.shininess);
     }
     sp.emission = m.emission.cwiseMax(0.0f);

@@ -19,9 +19,11 @@ struct ShadingPoint {
 ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
                    const RigidTransform& cam_from_model);
 
-// OBJ/MTL's Phong terms on the metallic-roughness model: Ks becomes the specular F0 (a
-// dielectric's; MTL has no metals), Ns the roughness through the Blinn–Phong ↔ Beckmann
-// correspondence α = √(2 / (Ns + 2)).
+// OBJ/MTL's Phong terms on the metallic-roughness model the way Blender's OBJ importer maps them
+// (so renders compare with BlenderProc's): a dielectric with specular = Ks, i.e. F0 = 0.08·Ks,
+// and roughness = 1 − √(Ns / 1000). Scans exported by MeshLab carry `Ks 1, Ns 0`: a rough,
+// mildly specular dielectric, not a mirror.
 float roughness_from_phong_exponent(float ns);
+Rgb f0_from_mtl_specular(const Eigen::Vector3f& ks);
 
 }  // namespace ov9d

@@ -1,0 +1,28 @@
+// Whole images through OpenImageIO for writers of one image kind each (NOCS maps, RGB,
+// previews): atomic writes in a named format, and reads that check what they decode.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "ov9d/io/bop_images.h"
+
+namespace ov9d {
+
+// Writes `image` to `path` atomically (a temporary with the same extension, then rename) in
+// OpenImageIO's `format` ("png", "jpeg", "openexr"); the format is named, never guessed from the
+// file name. `compression`, when not empty, is the "Compression" attribute ("jpeg:95", "zip").
+// `what` names the image in messages ("NOCS PNG"). Throws ov9d::Error naming `path`.
+// Instantiated for std::uint8_t, std::uint16_t and float.
+template <typename T>
+void write_image_file(const std::string& path, const Image<T>& image, const char* format,
+                      const std::string& compression, const std::string& what);
+
+// Decodes `path` as `format`, which must hold exactly `channels` channels of T itself (an 8-bit
+// file is not silently widened to 16 bits). Throws ov9d::Error naming `path` if it is missing,
+// truncated (PNG), of another shape or pixel type, or unreasonably large.
+template <typename T>
+Image<T> read_image_file(const std::string& path, const char* format, int channels,
+                         const std::string& what);
+
+}  // namespace ov9d
