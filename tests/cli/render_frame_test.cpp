@@ -415,3 +415,24 @@ TEST(RenderFrameCli, HelpHasRealExamples) {
 
 }  // namespace
 }  // namespace ov9d::test
+
+namespace ov9d::test {
+namespace {
+
+TEST(RenderFrameCli, NameAndCategoryNameTheSceneAndTheObject) {
+    const std::string out = make_temp_dir("frame_named");
+    CliResult r = run_ov9d(frame_args(out) + " --name bottle_007");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out + "/train/bottle_007_000/scene_gt.json"));
+    const nlohmann::json objects = nlohmann::json::parse(slurp(out + "/objects.json"));
+    EXPECT_EQ(objects["1"]["name"], "bottle_007");
+    EXPECT_EQ(objects["1"]["category"], "bottle");  // OmniObject3D's <category>_<NNN>
+    EXPECT_EQ(slurp(out + "/class_list.json"), "[\n  \"bottle\"\n]");
+    const std::string out2 = make_temp_dir("frame_named2");
+    CliResult c = run_ov9d(frame_args(out2) + " --name fuze_can --category soda");
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(out2 + "/objects.json"))["1"]["category"], "soda");
+}
+
+}  // namespace
+}  // namespace ov9d::test

@@ -49,6 +49,8 @@ struct FrameOptions {
     std::string unit;          // empty: not given
     double scale_to_mm = 0.0;  // 0: not given
     std::string out;
+    std::string name;      // empty: the mesh file's stem
+    std::string category;  // empty: the name without its trailing _NNN
     int spp = 64;
     std::uint64_t seed = 0;
     double distance = 4.0;  // in bbox diagonals, from the object's centre
@@ -96,6 +98,16 @@ void validate(const FrameOptions& opt) {
     } catch (const Error& e) {
         throw Error("--rgb", e.reason());
     }
+}
+
+// OmniObject3D names objects <category>_<NNN>: the category is the name without the number.
+std::string category_of(const std::string& name) {
+    const auto underscore = name.rfind('_');
+    if (underscore == std::string::npos || underscore == 0 || underscore + 1 == name.size())
+        return name;
+    for (size_t i = underscore + 1; i < name.size(); ++i)
+        if (!std::isdigit(static_cast<unsigned char>(name[i]))) return name;
+    return name.substr(0, underscore);
 }
 
 // The mesh file's stem as a dataset name: lower case, spaces as '_'.
@@ -253,7 +265,7 @@ int render_frame_command(const FrameOptions& opt) {
     const double scale_to_mm = opt.scale_to_mm > 0 ? opt.scale_to_mm
                                : opt.unit.empty()  ? 1.0
                                                    : unit_scale_to_mm(opt.unit);
-    const std::string name = object_name(opt.object);
+    const std::string name = opt.name.empty() ? object_name(opt.object) : opt.name;
     FramePaths paths;
     paths.root = opt.out;
     paths.scene = paths.root / "train" / (name + "_000");
@@ -264,7 +276,7 @@ int render_frame_command(const FrameOptions& opt) {
     Model model = canonicalize(load_mesh(opt.object), scale_to_mm);
     model.info.obj_id = kObjId;
     model.info.name = name;
-    model.info.category = name;
+    model.info.category = opt.category.empty() ? category_of(name) : opt.category;
     const double diag = model.info.diagonal_mm();
     if (!(diag > 0)) throw Error(opt.object, "has a degenerate (zero-size) bounding box");
     char detail[160];
@@ -365,6 +377,9 @@ void add_render_command(CLI::App& app, Action* action) {
         frame->add_option("--unit", opt->unit, "unit of the mesh: mm, cm or m (default mm)");
     frame->add_option("--scale-to-mm", opt->scale_to_mm, "millimetres per mesh unit")
         ->excludes(unit);
+    frame->add_option("--name", opt->name, "object name (default: the mesh file's stem)");
+    frame->add_option("--category", opt->category,
+                      "category (default: the name without a trailing _NNN)");
     frame->add_option("--spp", opt->spp, "samples per pixel")->capture_default_str();
     frame->add_option("--seed", opt->seed, "random seed (same seed, same bytes)")
         ->capture_default_str();
