@@ -26,6 +26,8 @@ class Environment {
     bool sample(const Vec2& u, Vec3* dir_cam, Rgb* radiance_out, double* pdf) const;
     double pdf(const Vec3& dir_cam) const;  // solid-angle density of sample()
     bool is_black() const { return black_; }
+    // The same radiance in every direction (no image).
+    bool is_constant() const { return texels_.empty(); }
     // Mean radiance over the sphere (luminance), for choosing between lights.
     double mean_luminance() const { return mean_luminance_; }
     void set_env_from_cam(const Mat3& env_from_cam) { env_from_cam_ = env_from_cam; }

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "ov9d/core/error.h"
+#include "ov9d/render/coverage.h"
 
 namespace ov9d {
 namespace {
@@ -114,38 +115,66 @@ GtImages render_gt(const FrameScene& scene, const Camera& camera) {
         o.visible.assign(n, 0);
     }
 
-    // Pass 1: the visible surface of each pixel centre.
-    tbb::parallel_for(0, H, [&](int y) {
+    // Pass 1: the visible surface of each pixel centre, in 4×4 packets (camera rays are
+    // coherent), only where a projected bounding box can be met: elsewhere nothing is hit.
+    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, false);
+    auto record = [&](int x, int y, const Vec3& dir, unsigned inst_id, unsigned prim, float u,
+                      float v, float tfar, const Vec3& ng_embree) {
+        const RenderInstance& inst = scene.instances()[inst_id];
+        const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+        const Vec3 org_model = model_from_cam.t;  // the camera centre
+        const Vec3 dir_model = model_from_cam.R * dir;
+        auto hit = inst.shape->refine_hit(org_model, dir_model, int(prim), u, v, tfar);
+        const size_t p = gt.pixel(x, y);
+        const double t = hit ? hit->t : double(tfar);
+        gt.depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
+        Vec3 n_cam = hit ? Vec3(inst.cam_from_model.R * hit->ng_model) : ng_embree.normalized();
+        if (n_cam.dot(dir) > 0) n_cam = -n_cam;
+        gt.normal_cam[p] = n_cam.cast<float>();
+        const int g = scene.gt_index(int(inst_id));
+        if (g < 0) return;
+        gt.gt_index[p] = g;
+        const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
+        const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
+        gt.nocs[p] = nocs_of(p_model, size.norm());
+        gt.objects[g].visible[p] = 1;
+        gt.objects[g].amodal[p] = 1;
+    };
+    tbb::parallel_for(0, (H + 3) / 4, [&](int band) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        for (int x = 0; x < W; ++x) {
-            const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
-            RTCRayHit rh = make_ray(dir, kSolidMask);
-            rtcIntersect1(scene.scene(), &ctx, &rh);
-            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-            const unsigned inst_id = rh.hit.instID[0];
-            const RenderInstance& inst = scene.instances()[inst_id];
-            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-            const Vec3 org_model = model_from_cam.t;  // the camera centre
-            const Vec3 dir_model = model_from_cam.R * dir;
-            auto hit = inst.shape->refine_hit(org_model, dir_model, int(rh.hit.primID), rh.hit.u,
-                                              rh.hit.v, rh.ray.tfar);
-            const size_t p = gt.pixel(x, y);
-            double t = hit ? hit->t : double(rh.ray.tfar);
-            gt.depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
-            Vec3 n_cam = hit ? inst.cam_from_model.R * hit->ng_model
-                             : Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-            if (n_cam.dot(dir) > 0) n_cam = -n_cam;
-            gt.normal_cam[p] = n_cam.cast<float>();
-            const int g = scene.gt_index(int(inst_id));
-            if (g < 0) continue;
-            gt.gt_index[p] = g;
-            const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
-            const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
-            gt.nocs[p] = nocs_of(p_model, size.norm());
-            gt.objects[g].visible[p] = 1;
-            gt.objects[g].amodal[p] = 1;
+        for (int x0 = 0; x0 < W; x0 += 4) {
+            alignas(64) int valid[16];
+            RTCRayHit16 rh;
+            bool any = false;
+            for (int i = 0; i < 16; ++i) {
+                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
+                valid[i] = (x < W && y < H && covered[size_t(y) * W + x]) ? -1 : 0;
+                any |= valid[i] != 0;
+                const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
+                rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
+                rh.ray.dir_x[i] = float(dir.x());
+                rh.ray.dir_y[i] = float(dir.y());
+                rh.ray.dir_z[i] = float(dir.z());
+                rh.ray.tnear[i] = 0.0f;
+                rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+                rh.ray.time[i] = 0.0f;
+                rh.ray.mask[i] = kSolidMask;
+                rh.ray.id[i] = unsigned(i);
+                rh.ray.flags[i] = 0;
+                rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+                rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+            }
+            if (!any) continue;
+            rtcIntersect16(valid, scene.scene(), &ctx, &rh);
+            for (int i = 0; i < 16; ++i) {
+                if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
+                record(x, y, camera_ray_dir(camera, x + 0.5, y + 0.5), rh.hit.instID[0][i],
+                       rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
+                       Vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]));
+            }
         }
     });
 

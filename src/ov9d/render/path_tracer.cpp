@@ -9,6 +9,7 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/render/bsdf.h"
+#include "ov9d/render/coverage.h"
 #include "ov9d/render/gt_passes.h"
 #include "ov9d/render/sampler.h"
 #include "ov9d/render/shading.h"
@@ -43,46 +44,6 @@ void init_ray(RTCRay& r, const Vec3& org, const Vec3& dir, float tfar, unsigned 
 Vec3 offset_origin(const Vec3& p, const Vec3& ng, const Vec3& dir) {
     const double eps = 1e-5 * (p.cwiseAbs().maxCoeff() + 1.0);
     return p + (ng.dot(dir) >= 0 ? eps : -eps) * ng;
-}
-
-// Pixels whose whole footprint can see nothing but the background: outside the projected
-// bounds of every instance and rectangle light (1-pixel margin).
-std::vector<std::uint8_t> coverage(const FrameScene& scene, const Camera& cam) {
-    const int W = cam.width, H = cam.height;
-    std::vector<std::uint8_t> covered(size_t(W) * H, 0);
-    auto mark = [&](const std::vector<Vec3>& corners_cam) {
-        double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
-        for (const Vec3& p : corners_cam) {
-            if (p.z() <= 1e-6) {
-                std::fill(covered.begin(), covered.end(), 1);
-                return;
-            }
-            Vec2 uv = cam.project(p);
-            u0 = std::min(u0, uv.x());
-            u1 = std::max(u1, uv.x());
-            v0 = std::min(v0, uv.y());
-            v1 = std::max(v1, uv.y());
-        }
-        const int x0 = int(std::clamp(std::floor(u0) - 1, 0.0, double(W)));
-        const int x1 = int(std::clamp(std::ceil(u1) + 1, 0.0, double(W)));
-        const int y0 = int(std::clamp(std::floor(v0) - 1, 0.0, double(H)));
-        const int y1 = int(std::clamp(std::ceil(v1) + 1, 0.0, double(H)));
-        for (int y = y0; y < y1; ++y)
-            std::fill(covered.begin() + size_t(y) * W + x0, covered.begin() + size_t(y) * W + x1,
-                      1);
-    };
-    for (const RenderInstance& inst : scene.instances()) {
-        std::vector<Vec3> corners;
-        const Vec3 lo = inst.shape->bbox_min(), hi = inst.shape->bbox_max();
-        for (int c = 0; c < 8; ++c)
-            corners.push_back(inst.cam_from_model * Vec3((c & 1) ? hi.x() : lo.x(),
-                                                         (c & 2) ? hi.y() : lo.y(),
-                                                         (c & 4) ? hi.z() : lo.z()));
-        mark(corners);
-    }
-    for (const RectLight& r : scene.rect_lights())
-        mark({r.corner, r.corner + r.edge_u, r.corner + r.edge_v, r.corner + r.edge_u + r.edge_v});
-    return covered;
 }
 
 class PathTracer {
@@ -248,7 +209,7 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
     img.width = W;
     img.height = H;
     img.linear.assign(size_t(W) * H, Rgb::Zero());
-    const std::vector<std::uint8_t> covered = coverage(scene, camera);
+    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, true);
     const PathTracer tracer(scene, camera, lights, environment, background, settings);
     const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
 
@@ -262,7 +223,8 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
                         hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples),
                                    settings.frame_key, std::uint64_t(x), std::uint64_t(y)});
                     Rgb sum = Rgb::Zero();
-                    if (!covered[p] && background.kind != Background::Kind::Environment) {
+                    if (!covered[p] && (background.kind != Background::Kind::Environment ||
+                                        environment.is_constant())) {
                         // Nothing but the background can be seen here: exact without sampling.
                         img.linear[p] = tracer.background(Vec3::UnitZ(), x, y);
                         continue;
