@@ -40,12 +40,15 @@ void check_png_complete(const std::string& bytes, const std::string& path,
     for (size_t at = 8;;) {
         // Every chunk is a 4-byte length, a 4-byte type, the data and a 4-byte CRC.
         if (bytes.size() - at < 12)
-            throw Error(path, "cannot read " + what + ": truncated PNG (no IEND chunk)");
+            throw Error(path, "cannot read " + what + ": truncated PNG (" +
+                                  std::to_string(bytes.size()) + " bytes, no IEND chunk)");
         const std::uint32_t length = big_endian_u32(bytes, at);
         const std::string type = bytes.substr(at + 4, 4);
         if (length > 0x7FFFFFFFu || bytes.size() - at - 12 < size_t(length))
             throw Error(path, "cannot read " + what + ": truncated PNG (chunk " + type +
-                                  " at byte " + std::to_string(at) + ")");
+                                  " at byte " + std::to_string(at) + " needs " +
+                                  std::to_string(size_t(length) + 12) + " bytes, " +
+                                  std::to_string(bytes.size() - at) + " left)");
         at += 12 + size_t(length);
         if (type == "IEND") return;
     }
