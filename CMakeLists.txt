@@ -51,6 +51,7 @@ target_link_libraries(ov9d_lib PUBLIC
 file(GLOB OV9D_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/ov9d/*.cpp)
 add_executable(ov9d ${OV9D_CLI_SOURCES})
 target_link_libraries(ov9d PRIVATE ov9d_lib CLI11::CLI11)
+add_subdirectory(tools/bench)  # renderer benchmarks; option OV9D_BENCH (ON) lives there
 
 if(OV9D_TESTS)
   enable_testing()

@@ -146,12 +146,16 @@ GtImages render_gt(const FrameScene& scene, const Camera& camera) {
         ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         for (int x0 = 0; x0 < W; x0 += 4) {
             alignas(64) int valid[16];
-            RTCRayHit16 rh;
             bool any = false;
             for (int i = 0; i < 16; ++i) {
                 const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
                 valid[i] = (x < W && y < H && covered[size_t(y) * W + x]) ? -1 : 0;
                 any |= valid[i] != 0;
+            }
+            if (!any) continue;  // most blocks: decided before building any ray
+            RTCRayHit16 rh;
+            for (int i = 0; i < 16; ++i) {
+                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
                 const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
                 rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
                 rh.ray.dir_x[i] = float(dir.x());
@@ -166,7 +170,6 @@ GtImages render_gt(const FrameScene& scene, const Camera& camera) {
                 rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
                 rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
             }
-            if (!any) continue;
             rtcIntersect16(valid, scene.scene(), &ctx, &rh);
             for (int i = 0; i < 16; ++i) {
                 if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;

@@ -1,0 +1,33 @@
+// Runs Blender Cycles on cycles_frame.py as a child process and collects what it reports.
+#pragma once
+
+#include <string>
+
+#include "srgb8_image.h"
+
+namespace ov9d::bench {
+
+struct CyclesSetup {
+    std::string blender = "blender";
+    std::string script;  // tools/bench/cycles_frame.py
+    std::string mesh;
+    std::string out_dir;  // one sub-folder per run
+};
+
+struct CyclesRun {
+    int spp = 0;
+    double render_s = 0;  // the script's render_s: bpy.ops.render.render (sync, BVH, sampling, PNG)
+    double sampling_s = -1;  // the PNG's cycles render_time metadata (sampling only), −1 if absent
+    double process_s = 0;    // the whole blender process, start to exit
+    Srgb8Image image;
+    std::string png;
+};
+
+// True if `blender --version` runs.
+bool blender_available(const std::string& blender);
+
+// Renders one frame at `spp` with the Standard view transform and `seed`; throws ov9d::Error
+// (with Blender's output) if it fails.
+CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed);
+
+}  // namespace ov9d::bench

@@ -1,0 +1,31 @@
+// 8-bit sRGB images for the equal-quality comparison: both renderers' frames end up as 8-bit
+// sRGB (Cycles writes PNG; ov9d's RgbImage::srgb8()), and the error is measured there.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ov9d/render/path_tracer.h"
+
+namespace ov9d::bench {
+
+struct Srgb8Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgb;  // 3 channels interleaved, row 0 at the top
+};
+
+Srgb8Image to_srgb8(const RgbImage& img);
+// Reads the first three channels of an 8-bit image (PNG); throws ov9d::Error naming the file.
+Srgb8Image read_srgb8(const std::string& path);
+// A string attribute of the file's metadata ("" if absent), e.g. Cycles' render time.
+std::string read_image_attribute(const std::string& path, const std::string& name);
+void write_png(const std::string& path, const Srgb8Image& img);
+
+// Root mean square difference over every pixel and channel, in 8-bit levels (0..255).
+double rmse_levels(const Srgb8Image& a, const Srgb8Image& b);
+// Mean over every pixel and channel, in 8-bit levels: a check that two frames are lit alike.
+double mean_level(const Srgb8Image& img);
+
+}  // namespace ov9d::bench
