@@ -193,3 +193,44 @@ TEST(Environment, LatLongConventionYUpRowZeroAtTheZenith) {
 
 }  // namespace
 }  // namespace ov9d
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+namespace ov9d {
+namespace {
+
+TEST(Environment, LoadsAnExrLatLongMapThroughOpenImageIo) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("ov9d_env_" + std::to_string(::getpid()) + ".exr"))
+                                 .string();
+    // 8 × 4 map, texel (x, y) = (x, y, 1) / 8 in RGB; written with OpenImageIO as float EXR.
+    std::vector<float> pixels(8 * 4 * 3);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) {
+            pixels[(y * 8 + x) * 3 + 0] = x / 8.0f;
+            pixels[(y * 8 + x) * 3 + 1] = y / 8.0f;
+            pixels[(y * 8 + x) * 3 + 2] = 1 / 8.0f;
+        }
+    {
+        auto out = OIIO::ImageOutput::create(path);
+        ASSERT_TRUE(out);
+        ASSERT_TRUE(out->open(path, OIIO::ImageSpec(8, 4, 3, OIIO::TypeDesc::FLOAT)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+        out->close();
+    }
+    const Environment env = load_environment(path, Rgb(2, 2, 2), Mat3::Identity());
+    std::filesystem::remove(path);
+    // The texel (5, 2): φ = (5.5/8 − 0.5)·2π, θ = 2.5/4·π; radiance = 2 × (5, 2, 1)/8.
+    const double phi = (5.5 / 8 - 0.5) * 2 * M_PI, theta = 2.5 / 4 * M_PI;
+    const Rgb L = env.radiance(
+        Vec3(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)));
+    EXPECT_TRUE(L.isApprox(Rgb(10 / 8.0f, 4 / 8.0f, 2 / 8.0f))) << L.transpose();
+    EXPECT_FALSE(env.is_constant());
+    EXPECT_THROW(load_environment("/nonexistent/sky.exr", Rgb(1, 1, 1), Mat3::Identity()), Error);
+}
+
+}  // namespace
+}  // namespace ov9d
