@@ -20,13 +20,22 @@ void set_instance_transform(RTCGeometry geom, const RigidTransform& cam_from_mod
 FrameScene::FrameScene(const EmbreeDevice& device, std::vector<RenderInstance> instances,
                        std::vector<RectLight> rect_lights)
     : device_(device), instances_(std::move(instances)), rect_lights_(std::move(rect_lights)) {
+    // Everything that can be wrong is checked before Embree allocates anything: a constructor
+    // that throws runs no destructor.
+    for (const RenderInstance& inst : instances_) {
+        if (!inst.shape) throw Error("render", "instance without a shape");
+        if (!is_finite(inst.cam_from_model))
+            throw Error("render", "instance transform is not finite");
+    }
+    for (const RectLight& light : rect_lights_)
+        if (!(light.area() > 0) || !light.corner.allFinite())
+            throw Error("render", "rectangle light has zero area or a non-finite corner");
     // The context filter is only installed by passes that need it (amodal masks of > 30
     // objects); plain traversals pay nothing for the flag.
     scene_ = rtcNewScene(device.get());
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     for (size_t i = 0; i < instances_.size(); ++i) {
         const RenderInstance& inst = instances_[i];
-        if (!inst.shape) throw Error("render", "instance without a shape");
         RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(geom, inst.shape->scene());
         if (inst.scenery) {
@@ -38,18 +47,12 @@ FrameScene::FrameScene(const EmbreeDevice& device, std::vector<RenderInstance> i
             object_instances_.push_back(static_cast<int>(i));
             ++object_count_;
         }
-        try {
-            set_instance_transform(geom, inst.cam_from_model);
-        } catch (...) {
-            rtcReleaseGeometry(geom);
-            throw;
-        }
+        set_instance_transform(geom, inst.cam_from_model);  // finite: checked above
         rtcAttachGeometryByID(scene_, geom, static_cast<unsigned>(i));
         instance_geoms_.push_back(geom);  // kept to move it in set_transforms
     }
     for (size_t l = 0; l < rect_lights_.size(); ++l) {
         const RectLight& light = rect_lights_[l];
-        if (!(light.area() > 0)) throw Error("render", "rectangle light has zero area");
         RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_QUAD);
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
             geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
@@ -67,7 +70,13 @@ FrameScene::FrameScene(const EmbreeDevice& device, std::vector<RenderInstance> i
         rtcReleaseGeometry(geom);
     }
     rtcCommitScene(scene_);
-    device.check("cannot build the frame's scene");
+    try {
+        device.check("cannot build the frame's scene");
+    } catch (...) {
+        for (RTCGeometry g : instance_geoms_) rtcReleaseGeometry(g);
+        rtcReleaseScene(scene_);
+        throw;
+    }
 }
 
 FrameScene::~FrameScene() {

@@ -17,13 +17,30 @@ const std::vector<Texture>& no_textures() {
 }  // namespace
 
 ShapeBvh::ShapeBvh(const EmbreeDevice& device, const Mesh& mesh) : mesh_(&mesh) {
+    // Validate before Embree allocates anything: a constructor that throws runs no destructor.
     if (mesh.triangles.empty()) throw Error(mesh.source, "mesh has no triangles to render");
+    bbox_min_ = Vec3::Constant(std::numeric_limits<double>::infinity());
+    bbox_max_ = -bbox_min_;
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const Eigen::Vector3f& p = mesh.positions[i];
+        if (!p.allFinite())
+            throw Error(mesh.source, "vertex " + std::to_string(i) + " is not finite");
+        bbox_min_ = bbox_min_.cwiseMin(p.cast<double>());
+        bbox_max_ = bbox_max_.cwiseMax(p.cast<double>());
+    }
+    const int n = static_cast<int>(mesh.positions.size());
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            if (mesh.triangles[i][k] < 0 || mesh.triangles[i][k] >= n)
+                throw Error(mesh.source, "triangle " + std::to_string(i) + " has vertex index " +
+                                             std::to_string(mesh.triangles[i][k]) +
+                                             " out of range");
+
     scene_ = rtcNewScene(device.get());
     // Embree runs a context filter inside the instanced scene, so that scene needs the flag.
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Embree reads vertices 16 bytes at a time: the buffer gets one float of padding at the end.
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                 3 * sizeof(float), mesh.positions.size()));
@@ -32,34 +49,16 @@ ShapeBvh::ShapeBvh(const EmbreeDevice& device, const Mesh& mesh) : mesh_(&mesh) 
                                 3 * sizeof(unsigned), mesh.triangles.size()));
     if (!vertices || !indices) {
         rtcReleaseGeometry(geom);
+        rtcReleaseScene(scene_);
+        scene_ = nullptr;
         device.check("cannot allocate the BVH of " + mesh.source);
+        throw Error(mesh.source, "cannot allocate the BVH");
     }
-    bbox_min_ = Vec3::Constant(std::numeric_limits<double>::infinity());
-    bbox_max_ = -bbox_min_;
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        const Eigen::Vector3f& p = mesh.positions[i];
-        if (!p.allFinite()) {
-            rtcReleaseGeometry(geom);
-            throw Error(mesh.source, "vertex " + std::to_string(i) + " is not finite");
-        }
-        vertices[3 * i + 0] = p.x();
-        vertices[3 * i + 1] = p.y();
-        vertices[3 * i + 2] = p.z();
-        bbox_min_ = bbox_min_.cwiseMin(p.cast<double>());
-        bbox_max_ = bbox_max_.cwiseMax(p.cast<double>());
-    }
-    const int n = static_cast<int>(mesh.positions.size());
-    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const Eigen::Vector3i& tri = mesh.triangles[i];
-        for (int k = 0; k < 3; ++k) {
-            if (tri[k] < 0 || tri[k] >= n) {
-                rtcReleaseGeometry(geom);
-                throw Error(mesh.source, "triangle " + std::to_string(i) + " has vertex index " +
-                                             std::to_string(tri[k]) + " out of range");
-            }
-            indices[3 * i + k] = static_cast<unsigned>(tri[k]);
-        }
-    }
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+        for (int c = 0; c < 3; ++c) vertices[3 * i + c] = mesh.positions[i][c];
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
     rtcCommitGeometry(geom);
     rtcAttachGeometryByID(scene_, geom, 0);
     rtcReleaseGeometry(geom);
@@ -87,7 +86,13 @@ ShapeBvh::ShapeBvh(const EmbreeDevice& device, double radius_mm, const Material&
 
 void ShapeBvh::finish(const EmbreeDevice& device) {
     rtcCommitScene(scene_);
-    device.check("cannot build a BVH");
+    try {
+        device.check("cannot build a BVH");
+    } catch (...) {
+        rtcReleaseScene(scene_);
+        scene_ = nullptr;
+        throw;
+    }
 }
 
 ShapeBvh::~ShapeBvh() {
