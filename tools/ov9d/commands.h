@@ -13,7 +13,10 @@ using Action = std::function<int()>;
 // Registers `ov9d info` and stores its action in *action when it is the one chosen.
 void add_info_command(CLI::App& app, Action* action);
 
-// Registers the `ov9d render` group (`render frame`).
+// Registers the `ov9d render` group (`render frame`, `render single`).
 void add_render_command(CLI::App& app, Action* action);
+
+// Registers `ov9d check DATASET` (tools/ov9d/check.cpp).
+void add_check_command(CLI::App& app, Action* action);
 
 }  // namespace ov9d::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     ov9d::cli::Action action;
     ov9d::cli::add_info_command(app, &action);
     ov9d::cli::add_render_command(app, &action);
+    ov9d::cli::add_check_command(app, &action);
 
     try {
         app.parse(argc, argv);
