@@ -16,6 +16,9 @@ void add_info_command(CLI::App& app, Action* action);
 // Registers the `ov9d render` group (`render frame`, `render single`).
 void add_render_command(CLI::App& app, Action* action);
 
+// Registers `render single` under the render group (tools/ov9d/render_single.cpp).
+void add_render_single_command(CLI::App& render, Action* action);
+
 // Registers `ov9d check DATASET` (tools/ov9d/check.cpp).
 void add_check_command(CLI::App& app, Action* action);
 

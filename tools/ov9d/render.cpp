@@ -347,8 +347,8 @@ int render_frame_command(const FrameOptions& opt) {
 void add_render_command(CLI::App& app, Action* action) {
     CLI::App* render = app.add_subcommand(
         "render",
-        "Render dataset frames (BOP layout with NOCS maps). Subcommands: frame (one object, one "
-        "view).");
+        "Render datasets (BOP layout with NOCS maps). Subcommands: single (many views of each "
+        "object of a set, OO3D-9D's single-object data), frame (one object, one view).");
     render->require_subcommand(1);
 
     auto opt = std::make_shared<FrameOptions>();
@@ -401,6 +401,7 @@ void add_render_command(CLI::App& app, Action* action) {
         ->capture_default_str();
     frame->add_flag("--force", opt->force, "write into a folder that is not a frame output");
     frame->callback([opt, action] { *action = [opt] { return render_frame_command(*opt); }; });
+    add_render_single_command(*render, action);
 }
 
 }  // namespace ov9d::cli

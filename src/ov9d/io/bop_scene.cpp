@@ -286,15 +286,10 @@ void write_scene_gt_info(const std::string& path, const SceneGtInfos& info) {
 
 // --- models_info.json ------------------------------------------------------------------------
 
-ObjectInfo models_info_entry_from_json(const Json& json, const std::string& source,
-                                       const std::string& context) {
+void symmetries_from_json(const Json& json, const std::string& source, const std::string& context,
+                          ObjectInfo* info_out) {
     const JsonFields f(json, source, context);
-    ObjectInfo info;
-    info.diameter_mm = non_negative(f, "diameter");
-    info.bbox_min_mm = {f.number("min_x"), f.number("min_y"), f.number("min_z")};
-    info.bbox_size_mm = {non_negative(f, "size_x"), non_negative(f, "size_y"),
-                         non_negative(f, "size_z")};
-
+    ObjectInfo& info = *info_out;
     if (f.has("symmetries_discrete")) {
         const Json& list = f.at("symmetries_discrete");
         if (!list.is_array())
@@ -334,18 +329,23 @@ ObjectInfo models_info_entry_from_json(const Json& json, const std::string& sour
             info.symmetries_continuous.push_back(sym);
         }
     }
+}
+
+ObjectInfo models_info_entry_from_json(const Json& json, const std::string& source,
+                                       const std::string& context) {
+    const JsonFields f(json, source, context);
+    ObjectInfo info;
+    info.diameter_mm = non_negative(f, "diameter");
+    info.bbox_min_mm = {f.number("min_x"), f.number("min_y"), f.number("min_z")};
+    info.bbox_size_mm = {non_negative(f, "size_x"), non_negative(f, "size_y"),
+                         non_negative(f, "size_z")};
+
+    symmetries_from_json(json, source, context, &info);
     return info;
 }
 
-Json models_info_entry_to_json(const ObjectInfo& info) {
-    Json out = Json::object();
-    out["diameter"] = info.diameter_mm;
-    out["min_x"] = info.bbox_min_mm.x();
-    out["min_y"] = info.bbox_min_mm.y();
-    out["min_z"] = info.bbox_min_mm.z();
-    out["size_x"] = info.bbox_size_mm.x();
-    out["size_y"] = info.bbox_size_mm.y();
-    out["size_z"] = info.bbox_size_mm.z();
+void symmetries_to_json(const ObjectInfo& info, Json* out_object) {
+    Json& out = *out_object;
     if (!info.symmetries_discrete.empty()) {
         Json list = Json::array();
         for (const RigidTransform& T : info.symmetries_discrete) {
@@ -374,6 +374,18 @@ Json models_info_entry_to_json(const ObjectInfo& info) {
         }
         out["symmetries_continuous"] = std::move(list);
     }
+}
+
+Json models_info_entry_to_json(const ObjectInfo& info) {
+    Json out = Json::object();
+    out["diameter"] = info.diameter_mm;
+    out["min_x"] = info.bbox_min_mm.x();
+    out["min_y"] = info.bbox_min_mm.y();
+    out["min_z"] = info.bbox_min_mm.z();
+    out["size_x"] = info.bbox_size_mm.x();
+    out["size_y"] = info.bbox_size_mm.y();
+    out["size_z"] = info.bbox_size_mm.z();
+    symmetries_to_json(info, &out);
     return out;
 }
 

@@ -34,8 +34,8 @@ Environment::Environment(std::vector<Rgb> texels, int width, int height, const R
             solid_angle += sin_theta;
         }
     }
-    black_ = !(sum > 0);
-    mean_luminance_ = solid_angle > 0 ? sum / solid_angle : 0.0;
+    black_ = map_black_ = !(sum > 0);
+    mean_luminance_ = map_mean_luminance_ = solid_angle > 0 ? sum / solid_angle : 0.0;
     if (!black_) distribution_ = Distribution2D(weights, width, height);
 }
 
@@ -56,7 +56,14 @@ Rgb Environment::radiance(const Vec3& dir_cam) const {
     const Vec2 uv = to_uv((env_from_cam_ * dir_cam).normalized());
     const int x = std::clamp(int(uv.x() * width_), 0, width_ - 1);
     const int y = std::clamp(int(uv.y() * height_), 0, height_ - 1);
-    return texels_[size_t(y) * width_ + x];
+    return strength_ * texels_[size_t(y) * width_ + x];
+}
+
+void Environment::set_strength(float strength) {
+    if (texels_.empty()) return;
+    strength_ = strength > 0 ? strength : 0.0f;
+    black_ = map_black_ || strength_ == 0;
+    mean_luminance_ = map_mean_luminance_ * strength_;
 }
 
 bool Environment::sample(const Vec2& u, Vec3* dir_cam, Rgb* radiance_out, double* pdf) const {

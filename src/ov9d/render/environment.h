@@ -31,6 +31,9 @@ class Environment {
     // Mean radiance over the sphere (luminance), for choosing between lights.
     double mean_luminance() const { return mean_luminance_; }
     void set_env_from_cam(const Mat3& env_from_cam) { env_from_cam_ = env_from_cam; }
+    // Scales a map's radiance (not a constant one's) without rebuilding its distribution, so one
+    // loaded map serves views of different strengths.
+    void set_strength(float strength);
 
   private:
     Vec2 to_uv(const Vec3& d_env) const;
@@ -43,6 +46,9 @@ class Environment {
     Distribution2D distribution_;
     bool black_ = true;
     double mean_luminance_ = 0.0;
+    float strength_ = 1.0f;
+    bool map_black_ = true;  // at strength 1
+    double map_mean_luminance_ = 0.0;
 };
 
 // Reads an HDR/EXR (or any OpenImageIO format) lat-long map; throws ov9d::Error naming the file.

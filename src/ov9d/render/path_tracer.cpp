@@ -81,8 +81,10 @@ class PathTracer {
 
         for (int depth = 0;; ++depth) {
             RTCRayHit rh;
+            // Camera rays see rect lights only if asked (Cycles' lamps are invisible to them).
+            const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
             init_ray(rh.ray, org, dir, std::numeric_limits<float>::infinity(),
-                     kSolidMask | kLightMask);
+                     lights_seen ? kSolidMask | kLightMask : kSolidMask);
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(scene_.scene(), &ctx, &rh);

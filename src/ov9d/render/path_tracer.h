@@ -20,7 +20,8 @@ struct RenderSettings {
     int max_depth = 8;       // surface interactions per path
     int rr_start_depth = 3;  // Russian roulette from this bounce on
     std::uint64_t seed = 0;
-    std::uint64_t frame_key = 0;  // distinguishes frames that share a seed
+    std::uint64_t frame_key = 0;           // distinguishes frames that share a seed
+    bool lights_visible_to_camera = true;  // false: rect lights only light, as Cycles' lamps
 };
 
 // What camera rays that leave the scene see: the environment itself, a constant colour, or an

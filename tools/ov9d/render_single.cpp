@@ -1,0 +1,135 @@
+// `ov9d render single`: the single-object half of OO3D-9D — many views of every object of a set,
+// one scene folder per object, resumable and deterministic.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "ov9d/core/error.h"
+#include "ov9d/core/progress.h"
+#include "ov9d/render/single_dataset.h"
+
+namespace ov9d::cli {
+namespace {
+
+struct SingleOptions {
+    std::string objects, recipe, out, annotations;
+    int views = 0;  // 0: the recipe's
+    std::uint64_t seed = 0;
+    bool seed_given = false;
+    int jobs = 0;
+    std::vector<std::string> only;
+    std::string view_range;
+    bool strict = false, force = false;
+};
+
+// "17:18" → [17, 18); "17:" → [17, recipe views).
+void parse_view_range(const std::string& text, int* begin, int* end) {
+    const auto colon = text.find(':');
+    const auto number = [&](const std::string& s, int fallback) {
+        if (s.empty()) return fallback;
+        size_t used = 0;
+        int v = -1;
+        try {
+            v = std::stoi(s, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != s.size() || v < 0)
+            throw Error("--view-range", "'" + text + "' is not A:B with whole numbers A < B");
+        return v;
+    };
+    if (colon == std::string::npos)
+        throw Error("--view-range", "'" + text + "' is not A:B (e.g. 17:18 for view 17 alone)");
+    *begin = number(text.substr(0, colon), 0);
+    *end = number(text.substr(colon + 1), -1);
+    if (*end >= 0 && *end <= *begin)
+        throw Error("--view-range", "'" + text + "' is empty: A must be below B");
+}
+
+int render_single_command(const SingleOptions& opt) {
+    SingleDatasetJob job;
+    job.objects = opt.objects;
+    job.recipe = read_single_recipe(opt.recipe);
+    if (opt.views != 0) {
+        if (opt.views < 1) throw Error("--views", "must be at least 1");
+        job.recipe.views = opt.views;
+    }
+    if (opt.seed_given) job.recipe.seed = opt.seed;
+    job.out = opt.out;
+    job.annotations = opt.annotations;
+    job.only = opt.only;
+    if (!opt.view_range.empty()) parse_view_range(opt.view_range, &job.view_begin, &job.view_end);
+    job.strict = opt.strict;
+    job.force = opt.force;
+    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
+    job.threads = opt.jobs;
+
+    const SingleDatasetReport r = render_single_dataset(job);
+    const StageSeconds& s = r.seconds;
+    const double busy = s.load + s.gt + s.rgb + s.write;
+    const auto share = [&](double x) { return busy > 0 ? 100 * x / busy : 0.0; };
+    std::printf(
+        "render single: %d objects, %d scenes, %d frames (%d rendered, %d already done) "
+        "-> %s in %s\n",
+        r.objects - int(r.broken.size()), r.scenes, r.frames_total, r.frames_rendered,
+        r.frames_reused, opt.out.c_str(), format_duration(r.wall_s).c_str());
+    if (r.frames_rendered > 0)
+        std::printf(
+            "  %.2f frames/s; time shares: load %.0f%%, gt %.0f%%, rgb %.0f%%, write "
+            "%.0f%%\n",
+            r.frames_rendered / r.wall_s, share(s.load), share(s.gt), share(s.rgb), share(s.write));
+    for (const auto& [name, error] : r.broken)
+        std::printf("  skipped %s: %s\n", name.c_str(), error.c_str());
+    if (!r.contact_sheet.empty()) std::printf("  contact sheet: %s\n", r.contact_sheet.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void add_render_single_command(CLI::App& render, Action* action) {
+    auto opt = std::make_shared<SingleOptions>();
+    CLI::App* single = render.add_subcommand(
+        "single",
+        "Render many views of each object of a set into a BOP dataset with NOCS maps "
+        "(OO3D-9D's single-object data).");
+    single->footer(
+        "\nEach object gets scene folders <split>/<name>_<part>/ (rgb, depth, nocs, mask, "
+        "mask_visib, scene_camera/gt/gt_info/meta.json); the root gets camera.json, "
+        "class_list.json, objects.json, models/ (BOP PLY + models_info.json), "
+        "models_info_with_symmetry.json and contact_sheet.png. Symmetries come from "
+        "--annotations/<name>.json. The recipe's keys: scenes/README.md.\n"
+        "Killed at any moment, the same command finishes the job without redoing finished "
+        "frames; the result is byte-identical to an uninterrupted run, whatever --jobs is.\n\n"
+        "Examples:\n"
+        "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
+        "--annotations annotations --out /data/oo3d9d_single\n"
+        "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
+        "--out /tmp/demo --views 10 --jobs 2\n"
+        "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
+        "--out /tmp/one --only bottle_001 --view-range 17:18");
+    single
+        ->add_option("--objects", opt->objects,
+                     "object set: objectset.json, a folder holding one, or an OmniObject3D tree")
+        ->required();
+    single->add_option("--recipe", opt->recipe, "recipe JSON (scenes/oo3d9d_single.json)")
+        ->required();
+    single->add_option("--out", opt->out, "dataset folder (refused if another recipe made it)")
+        ->required();
+    single->add_option("--annotations", opt->annotations,
+                       "folder of symmetry annotations <name>.json (default: none)");
+    single->add_option("--views", opt->views, "views per object (default: the recipe's)");
+    single->add_option("--seed", opt->seed, "random seed (default: the recipe's)")
+        ->each([opt](const std::string&) { opt->seed_given = true; });
+    single->add_option("--jobs", opt->jobs, "threads (default: all cores)");
+    single->add_option("--only", opt->only, "render only these objects (names)")->delimiter(',');
+    single->add_option("--view-range", opt->view_range,
+                       "render only views A:B (A included, B not) of each object");
+    single->add_flag("--strict", opt->strict, "stop at a broken mesh instead of skipping it");
+    single->add_flag("--force", opt->force,
+                     "write into a folder another recipe (or not ov9d) made, rendering again");
+    single->callback([opt, action] { *action = [opt] { return render_single_command(*opt); }; });
+}
+
+}  // namespace ov9d::cli
