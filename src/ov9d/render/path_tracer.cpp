@@ -64,6 +64,16 @@ class PathTracer {
         }
     }
 
+    // Cycles' "clamp indirect": a contribution of a path that has bounced (`bounces` ≥ 1) is
+    // scaled down so its channels sum to at most the limit. Biased, but it tames the fireflies
+    // of small bright lights seen through a bounce; 0 turns it off.
+    Rgb clamped(const Rgb& contribution, int bounces) const {
+        if (bounces == 0 || !(settings_.clamp_indirect > 0)) return contribution;
+        const float sum = contribution.cwiseAbs().sum();
+        return sum > settings_.clamp_indirect ? Rgb(contribution * (settings_.clamp_indirect / sum))
+                                              : contribution;
+    }
+
     Rgb trace_background(int x, int y, PixelSampler& sampler) const {
         const Vec2 jitter = sampler.next_2d();
         return background(camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized(), x, y);
@@ -96,7 +106,7 @@ class PathTracer {
                     const double w = prev_pdf > 0
                                          ? power_heuristic(prev_pdf, lights_.pdf_environment(dir))
                                          : 1.0;
-                    L += beta.cwiseProduct(env_.radiance(dir)) * float(w);
+                    L += clamped(beta.cwiseProduct(env_.radiance(dir)) * float(w), depth);
                 }
                 break;
             }
@@ -107,7 +117,7 @@ class PathTracer {
                                      ? 1.0
                                      : power_heuristic(prev_pdf, lights_.pdf_rect(rect, prev_p, dir,
                                                                                   rh.ray.tfar));
-                L += beta.cwiseProduct(Le) * float(w);
+                L += clamped(beta.cwiseProduct(Le) * float(w), depth);
                 break;
             }
 
@@ -125,7 +135,7 @@ class PathTracer {
                         ? 1.0
                         : power_heuristic(prev_pdf, lights_.pdf_emissive(inst_id, hit->prim, prev_p,
                                                                          dir, hit->t, sp.ng));
-                L += beta.cwiseProduct(sp.emission) * float(w);
+                L += clamped(beta.cwiseProduct(sp.emission) * float(w), depth);
             }
             if (depth + 1 >= settings_.max_depth) break;
 
@@ -150,7 +160,9 @@ class PathTracer {
                     rtcOccluded1(scene_.scene(), &ctx, &shadow);
                     if (shadow.tfar >= 0) {
                         const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
-                        L += beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
+                        L += clamped(
+                            beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf),
+                            depth);
                     }
                 }
             }

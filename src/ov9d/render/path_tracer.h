@@ -21,6 +21,7 @@ struct RenderSettings {
     int rr_start_depth = 3;  // Russian roulette from this bounce on
     std::uint64_t seed = 0;
     std::uint64_t frame_key = 0;           // distinguishes frames that share a seed
+    float clamp_indirect = 0;  // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
     bool lights_visible_to_camera = true;  // false: rect lights only light, as Cycles' lamps
 };
 

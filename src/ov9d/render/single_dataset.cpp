@@ -231,6 +231,7 @@ void render_view(const EmbreeDevice& device, const SingleRecipe& recipe,
     RenderSettings settings;
     settings.spp = recipe.spp;
     settings.max_depth = recipe.max_depth;
+    settings.clamp_indirect = float(recipe.clamp_indirect);
     settings.seed = recipe.seed;
     settings.frame_key = hash_keys({key, std::uint64_t(slot.view)});
     settings.lights_visible_to_camera = false;  // a dataset shows the object, not the studio

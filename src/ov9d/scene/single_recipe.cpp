@@ -324,6 +324,8 @@ SingleRecipe parse_single_recipe(const Json& json, const std::string& source) {
     require(r.spp >= 1 && r.spp <= 65536, o, "spp", "must be in [1, 65536]");
     r.max_depth = o.integer("max_depth", r.max_depth);
     require(r.max_depth >= 1 && r.max_depth <= 64, o, "max_depth", "must be in [1, 64]");
+    r.clamp_indirect = o.number("clamp_indirect", r.clamp_indirect);
+    require(r.clamp_indirect >= 0, o, "clamp_indirect", "must not be negative (0 = off)");
     r.depth_scale = o.number("depth_scale", r.depth_scale);
     require(r.depth_scale > 0, o, "depth_scale", "must be positive");
     r.rgb = o.string("rgb", r.rgb);
@@ -374,6 +376,7 @@ Json to_json(const SingleRecipe& r) {
                 {"background", background},
                 {"spp", r.spp},
                 {"max_depth", r.max_depth},
+                {"clamp_indirect", r.clamp_indirect},
                 {"depth_scale", r.depth_scale},
                 {"rgb", r.rgb},
                 {"seed", r.seed}};

@@ -62,6 +62,7 @@ struct SingleRecipe {
     BackgroundRecipe background;
     int spp = 64;
     int max_depth = 4;
+    double clamp_indirect = 10;  // Cycles' default "Clamp Indirect"; 0 = off (unbiased)
     double depth_scale = 0.1;  // mm per depth PNG unit
     std::string rgb = "jpg";   // "jpg" (quality 95) or "png"
     std::uint64_t seed = 0;

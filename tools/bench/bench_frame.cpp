@@ -1,0 +1,245 @@
+// bench_frame: the whole dataset frame — path-traced RGB at the recipe's samples, every GT pass,
+// PNG/JPEG encoding and atomic writing with the frame record, exactly what `ov9d render single`
+// does per view — against Blender Cycles rendering the RGB alone, at equal quality, on the
+// cycles_frame.py frame (fuze.obj, 640×480, one area light, grey world, 2 threads each).
+//
+// Quality is bench_rgb's: RMSE in 8-bit sRGB levels against each renderer's own high-sample
+// reference. For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read
+// off ov9d's sweep (log-log), and the frame-rate ratio is Cycles' time over that. Both clamp
+// indirect samples at 10 (Cycles' default; ov9d's recipe default follows it).
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_timing.h"
+#include "cycles_frame_scene.h"
+#include "cycles_runner.h"
+#include "equal_quality.h"
+#include "ov9d/io/dataset_writer.h"
+#include "ov9d/render/embree_device.h"
+#include "ov9d/render/environment.h"
+#include "ov9d/render/frame_render.h"
+#include "ov9d/render/shape_bvh.h"
+#include "srgb8_image.h"
+
+namespace ov9d::bench {
+namespace {
+
+struct Options {
+    std::string mesh = OV9D_SOURCE_DIR "/tests/data/meshes/fuze.obj";
+    double scale_to_mm = 1000.0;
+    std::vector<int> spp{16, 32, 64, 128};
+    int recipe_spp = 64;  // scenes/oo3d9d_single.json's
+    int ref_spp = 2048;
+    int cycles_ref_spp = 1024;
+    int threads = 2;
+    int max_depth = 6;  // = Cycles' max_bounces 4 (tools/bench/README.md)
+    float clamp_indirect = 10;
+    int runs = 3;
+    std::string rgb = ".jpg";
+    std::string out_dir = "/tmp/ov9d_bench_frame";
+    std::string blender = "blender";
+    std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_frame.py";
+    bool no_cycles = false;
+};
+
+struct FrameTimes {
+    double gt = 0, rgb = 0, write = 0;
+    double total() const { return gt + rgb + write; }
+};
+
+class Ov9dFrame {
+  public:
+    explicit Ov9dFrame(const Options& opt)
+        : opt_(opt), model_(load_model(opt.mesh, opt.scale_to_mm)), camera_(blender_camera()) {
+        frame_ = cycles_frame(blender_world_from_model(opt.mesh), model_.info.bbox_size_mm);
+        shape_.emplace(device_, model_.mesh);
+        env_.emplace(frame_.world_radiance);
+        layout_.root = opt.out_dir + "/dataset";
+        layout_.rgb_ext = opt.rgb;
+    }
+
+    // One full frame; the median of `runs` of each stage (a new im_id each run, as a dataset).
+    FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0) {
+        std::vector<double> gt, rgb, write;
+        for (int r = 0; r < runs; ++r) {
+            FrameSetup setup;
+            setup.instances = {{&*shape_, frame_.cam_from_model, false}};
+            setup.rect_lights = {frame_.light};
+            setup.environment = &*env_;
+            RenderSettings s;
+            s.spp = spp;
+            s.max_depth = opt_.max_depth;
+            s.clamp_indirect = opt_.clamp_indirect;
+            s.seed = seed;
+            const FrameImages images = render_frame(device_, setup, camera_, s);
+            const auto t0 = Clock::now();
+            const DepthImage depth =
+                depth_mm_to_png(images.depth_mm, images.width, images.height, 0.1);
+            FrameImageFiles files;
+            files.rgb = &images.rgb8;
+            files.depth = &depth;
+            files.nocs = &images.nocs;
+            files.masks = {&images.objects[0].mask};
+            files.masks_visib = {&images.objects[0].mask_visib};
+            FrameRecord record;
+            record.camera.K = camera_.K;
+            record.camera.depth_scale = 0.1;
+            SceneGtInstance gt_instance;
+            gt_instance.obj_id = 1;
+            gt_instance.cam_from_model = frame_.cam_from_model;
+            record.gt = {gt_instance};
+            record.gt_info = {images.objects[0].gt_info};
+            write_frame(layout_, "train", "bench_000", next_im_++, files, record);
+            write.push_back(seconds_since(t0));
+            gt.push_back(images.timings.scene_s + images.timings.gt_s);
+            rgb.push_back(images.timings.rgb_s);
+            if (r == 0 && image) *image = to_srgb8(images.rgb_linear);
+        }
+        const auto median = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v[v.size() / 2];
+        };
+        return {median(gt), median(rgb), median(write)};
+    }
+
+  private:
+    const Options& opt_;
+    EmbreeDevice device_;
+    Model model_;
+    Camera camera_;
+    CyclesFrame frame_;
+    std::optional<ShapeBvh> shape_;
+    std::optional<Environment> env_;
+    DatasetLayout layout_;
+    int next_im_ = 0;
+};
+
+int run(const Options& opt) {
+    std::filesystem::remove_all(opt.out_dir);
+    std::filesystem::create_directories(opt.out_dir);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, opt.threads);
+    std::printf("# bench_frame  (%s, %d threads, max_depth %d, clamp indirect %g, rgb %s; load "
+                "average %.2f)\n",
+                opt.mesh.c_str(), opt.threads, opt.max_depth, opt.clamp_indirect,
+                opt.rgb.c_str(), load_average_1min());
+    const OthersLoad others_all;
+    Ov9dFrame ov9d(opt);
+
+    // The recipe's frame: stage shares.
+    const FrameTimes recipe = ov9d.measure(opt.recipe_spp, opt.runs, nullptr);
+    std::printf("\nFull frame at the recipe's %d spp (median of %d):\n", opt.recipe_spp, opt.runs);
+    Table shares({"stage", "seconds", "share"});
+    const auto pct = [&](double s) { return fmt(100 * s / recipe.total(), 3) + " %"; };
+    shares.add({"GT passes (depth, masks, NOCS, counts)", fmt(recipe.gt, 3), pct(recipe.gt)});
+    shares.add({"RGB path tracing", fmt(recipe.rgb, 3), pct(recipe.rgb)});
+    shares.add({"encode + write (RGB, depth, NOCS, masks, record)", fmt(recipe.write, 3),
+                pct(recipe.write)});
+    shares.add({"frame", fmt(recipe.total(), 3), "100 %"});
+    shares.print();
+    std::printf("frames/s: %.2f\n", 1 / recipe.total());
+    print_bench_line("frame_recipe", {{"spp", std::to_string(opt.recipe_spp)},
+                                      {"gt_s", fmt(recipe.gt, 4)},
+                                      {"rgb_s", fmt(recipe.rgb, 4)},
+                                      {"write_s", fmt(recipe.write, 4)},
+                                      {"frames_per_s", fmt(1 / recipe.total(), 4)}});
+
+    if (opt.no_cycles || !blender_available(opt.blender)) {
+        std::printf("Cycles: skipped (%s)\n", opt.no_cycles ? "--no-cycles" : "blender not found");
+        return 0;
+    }
+    const auto t0 = Clock::now();
+    Srgb8Image ov9d_ref;
+    ov9d.measure(opt.ref_spp, 1, &ov9d_ref, 1);  // seed 1: the sweep's frames use seed 0
+    std::printf("ov9d reference: %d spp in %.1f s, mean level %.2f\n", opt.ref_spp,
+                seconds_since(t0), mean_level(ov9d_ref));
+    const CyclesSetup setup{opt.blender, opt.script, opt.mesh, opt.out_dir};
+    const CyclesRun cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
+    std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n", opt.cycles_ref_spp,
+                cycles_ref.render_s, mean_level(cycles_ref.image));
+
+    std::vector<SweepPoint> ov9d_full;
+    std::vector<CyclesRun> cycles;
+    std::vector<int> sweep = opt.spp;
+    sweep.push_back(2 * opt.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
+    Table table({"spp", "ov9d frame s (gt + rgb + write)", "ov9d RMSE", "Cycles render_s",
+                 "Cycles sampling s", "Cycles RMSE"});
+    for (size_t i = 0; i < sweep.size(); ++i) {
+        Srgb8Image img;
+        const FrameTimes t = ov9d.measure(sweep[i], 2, &img);
+        ov9d_full.push_back({sweep[i], t.total(), rmse_levels(img, ov9d_ref)});
+        std::vector<std::string> row{std::to_string(sweep[i]), fmt(t.total()),
+                                     fmt(ov9d_full.back().rmse)};
+        if (i < opt.spp.size()) {
+            cycles.push_back(run_cycles(setup, sweep[i], 0));
+            const CyclesRun& c = cycles.back();
+            for (const std::string& v :
+                 {fmt(c.render_s), fmt(c.sampling_s), fmt(rmse_levels(c.image, cycles_ref.image))})
+                row.push_back(v);
+        }
+        table.add(row);
+    }
+    std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");
+    table.print();
+
+    std::printf("\nEqual quality: ov9d's full-frame time to reach the RMSE Cycles reaches "
+                "(log-log on ov9d's sweep); frame-rate ratio = Cycles' RGB-only time ÷ ov9d's "
+                "full frame:\n");
+    Table eq({"Cycles spp", "RMSE", "Cycles render_s", "Cycles sampling s", "ov9d full frame s",
+              "ratio (render_s)", "ratio (sampling)"});
+    for (size_t i = 0; i < cycles.size(); ++i) {
+        const double target = rmse_levels(cycles[i].image, cycles_ref.image);
+        const double t = seconds_to_reach(ov9d_full, target);
+        const double by_render = cycles[i].render_s / t, by_sampling = cycles[i].sampling_s / t;
+        eq.add({std::to_string(opt.spp[i]), fmt(target), fmt(cycles[i].render_s),
+                fmt(cycles[i].sampling_s), std::isfinite(t) ? fmt(t) : "–",
+                std::isfinite(t) ? fmt(by_render) : "–", std::isfinite(t) ? fmt(by_sampling) : "–"});
+        print_bench_line("frame_equal_quality", {{"cycles_spp", std::to_string(opt.spp[i])},
+                                                 {"rmse", fmt(target, 4)},
+                                                 {"cycles_render_s", fmt(cycles[i].render_s, 4)},
+                                                 {"cycles_sampling_s", fmt(cycles[i].sampling_s, 4)},
+                                                 {"ov9d_frame_s", fmt(t, 4)},
+                                                 {"ratio_render_s", fmt(by_render, 4)},
+                                                 {"ratio_sampling_s", fmt(by_sampling, 4)}});
+    }
+    eq.print();
+    std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
+                others_all.percent());
+    return 0;
+}
+
+}  // namespace
+}  // namespace ov9d::bench
+
+int main(int argc, char** argv) {
+    using namespace ov9d::bench;
+    Options opt;
+    CLI::App app("bench_frame: ov9d's whole dataset frame against Cycles' RGB at equal RMSE");
+    app.add_option("--mesh", opt.mesh, "mesh file (cycles_frame.py's scene around it)");
+    app.add_option("--scale", opt.scale_to_mm, "mesh unit in mm (1000 for metres)");
+    app.add_option("--spp", opt.spp, "sample counts of the sweep");
+    app.add_option("--recipe-spp", opt.recipe_spp, "samples of the stage-share measurement");
+    app.add_option("--ref-spp", opt.ref_spp, "ov9d reference sample count");
+    app.add_option("--cycles-ref-spp", opt.cycles_ref_spp, "Cycles reference sample count");
+    app.add_option("--clamp-indirect", opt.clamp_indirect, "ov9d's clamp (Cycles' default 10)");
+    app.add_option("--runs", opt.runs, "runs per stage-share measurement");
+    app.add_option("--rgb", opt.rgb, "RGB file type: .jpg (the recipe's) or .png");
+    app.add_option("--out", opt.out_dir, "scratch folder (emptied first)");
+    app.add_option("--blender", opt.blender, "Blender executable");
+    app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        return run(opt);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+}
