@@ -89,7 +89,9 @@ void write_frame(const DatasetLayout& layout, const std::string& split, const st
                  int im_id, const FrameImageFiles& images, const FrameRecord& record) {
     if (!images.rgb || !images.depth || !images.nocs ||
         images.masks.size() != images.masks_visib.size() ||
-        images.masks.size() != record.gt.size() || record.gt.size() != record.gt_info.size())
+        images.masks.size() != record.gt.size() || record.gt.size() != record.gt_info.size() ||
+        std::count(images.masks.begin(), images.masks.end(), nullptr) ||
+        std::count(images.masks_visib.begin(), images.masks_visib.end(), nullptr))
         throw Error(layout.scene_dir(split, scene),
                     "frame " + std::to_string(im_id) + ": images and records do not match");
     const fs::path dir = layout.scene_dir(split, scene);

@@ -52,7 +52,9 @@ std::shared_ptr<const BackgroundImages::Decoded> BackgroundImages::decoded(int i
         const auto it = cache_.find(index);
         if (it != cache_.end()) return it->second;
     }
-    const std::string& path = paths_.at(size_t(index));
+    if (index < 0 || index >= size())
+        throw Error("background images", "no image " + std::to_string(index));
+    const std::string& path = paths_[size_t(index)];
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw Error(path, "cannot read the background image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
@@ -121,16 +123,19 @@ Environment EnvironmentMaps::environment(int index, double strength, double rota
         const auto it = cache_.find(index);
         if (it != cache_.end()) map = it->second;
     }
+    if (index < 0 || index >= size())
+        throw Error("environment maps", "no map " + std::to_string(index));
     if (!map) {
         auto loaded = std::make_shared<const Environment>(
-            load_environment(paths_.at(size_t(index)), Rgb::Ones(), Mat3::Identity()));
+            load_environment(paths_[size_t(index)], Rgb::Ones(), Mat3::Identity()));
         std::lock_guard<std::mutex> lock(mutex_);
         map = cache_.emplace(index, std::move(loaded)).first->second;
     }
-    // env_from_world: turn up onto the map's +y, then spin about it.
+    // env_from_world: turn up onto the map's +y, then spin about it by −rotation, so the world
+    // sees the map turned by +rotation about up.
     const Mat3 align =
         Eigen::Quaterniond::FromTwoVectors(up_world, Vec3::UnitY()).toRotationMatrix();
-    const Mat3 spin = Eigen::AngleAxisd(rotation_rad, Vec3::UnitY()).toRotationMatrix();
+    const Mat3 spin = Eigen::AngleAxisd(-rotation_rad, Vec3::UnitY()).toRotationMatrix();
     Environment env = *map;
     env.set_env_from_cam(spin * align * cam_from_world.R.transpose());
     env.set_strength(float(strength));

@@ -67,6 +67,15 @@ void remove_tree(const fs::path& path) {
     if (ec) throw Error(path.string(), "cannot remove: " + ec.message());
 }
 
+// True if `root` holds nothing but our bookkeeping folder: a run killed before it recorded its
+// recipe (nothing was rendered yet).
+bool only_bookkeeping(const fs::path& root) {
+    std::error_code ec;
+    for (const fs::directory_entry& entry : fs::directory_iterator(root, ec))
+        if (entry.path().filename() != ".ov9d") return false;
+    return !ec;
+}
+
 // Refuses a folder another recipe (or something else) made, unless forced; then records ours.
 void claim_output_folder(const DatasetLayout& layout, const SingleRecipe& recipe, bool force) {
     const fs::path root = layout.root, state = layout.state_dir();
@@ -91,7 +100,7 @@ void claim_output_folder(const DatasetLayout& layout, const SingleRecipe& recipe
                 remove_tree(state / "frames");
                 remove_tree(state / "objects");
             }
-        } else if (!fs::is_empty(root, ec) && !force) {
+        } else if (!only_bookkeeping(root) && !force) {
             throw Error(root.string(),
                         "is not empty and is not an ov9d render single output; choose another "
                         "--out or pass --force");

@@ -160,6 +160,7 @@ Camera parse_camera(RecipeObject o) {
     const std::string preset = o.string("preset", "ycbv");
     const Json* K = o.get("K");
     const int width = o.integer("width", 0), height = o.integer("height", 0);
+    if (preset != "ycbv") o.fail("preset", "is '" + preset + "'; the known preset is 'ycbv'");
     if (K) {
         if (!K->is_array() || K->size() != 9)
             o.fail("K", "is " + describe_json_type(*K) + ", expected 9 numbers (row-major 3×3)");
@@ -174,7 +175,6 @@ Camera parse_camera(RecipeObject o) {
         cam.width = width;
         cam.height = height;
     } else {
-        if (preset != "ycbv") o.fail("preset", "is '" + preset + "'; the known preset is 'ycbv'");
         if (width != 0 || height != 0) {
             if (width < 1 || height < 1) o.fail("width", "and height must both be positive");
             // The preset's field of view at another size: K scales with the image.

@@ -34,8 +34,26 @@ SymmetryAnnotation read_symmetry_annotation(const std::string& path) {
         if (!json["note"].is_string()) throw Error(path, "note is not a string");
         a.note = json["note"].get<std::string>();
     }
+    // The schema is stricter than models_info.json: no extra keys in an axis entry, and no
+    // identity among the discrete symmetries (it would make an asymmetric object DS).
+    if (json.contains("symmetries_continuous") && json["symmetries_continuous"].is_array()) {
+        const Json& list = json["symmetries_continuous"];
+        for (size_t i = 0; i < list.size(); ++i)
+            if (list[i].is_object())
+                for (const auto& item : list[i].items())
+                    if (item.key() != "axis" && item.key() != "offset")
+                        throw Error(path, "symmetries_continuous[" + std::to_string(i) +
+                                              "]: unknown key '" + item.key() +
+                                              "' (keys: axis, offset)");
+    }
     ObjectInfo info;
     symmetries_from_json(json, path, "", &info);
+    for (size_t i = 0; i < info.symmetries_discrete.size(); ++i) {
+        const RigidTransform& T = info.symmetries_discrete[i];
+        if ((T.R - Mat3::Identity()).norm() < 1e-6 && T.t.norm() < 1e-6)
+            throw Error(path, "symmetries_discrete[" + std::to_string(i) +
+                                  "] is the identity; list only the other symmetries");
+    }
     for (ContinuousSymmetry& s : info.symmetries_continuous) s.axis.normalize();
     a.symmetries_discrete = std::move(info.symmetries_discrete);
     a.symmetries_continuous = std::move(info.symmetries_continuous);
