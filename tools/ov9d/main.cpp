@@ -17,7 +17,10 @@ const char* kDescription =
     "  ov9d info examples/objects                 objects, sizes and diameters of a set\n"
     "  ov9d info --unit m tests/data/meshes/fuze.obj\n"
     "  ov9d info --json datasets/oo3d9d_single    scenes, images and objects of a dataset\n"
-    "  ov9d render frame --object tests/data/meshes/fuze.obj --unit m --out /tmp/fuze --spp 16\n";
+    "  ov9d render frame --object tests/data/meshes/fuze.obj --unit m --out /tmp/fuze --spp 16\n"
+    "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json\n"
+    "      --annotations annotations --views 10 --out /tmp/oo3d9d_single\n"
+    "  ov9d check /tmp/oo3d9d_single               verify a BOP dataset, ours or not\n";
 
 }  // namespace
 

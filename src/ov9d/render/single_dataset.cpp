@@ -411,6 +411,14 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
             model = canonicalize(load_mesh(entry.mesh_path), entry.scale_to_mm);
             if (!(model.info.diagonal_mm() > 0))
                 throw Error(entry.mesh_path, "has a degenerate (zero-size) bounding box");
+            // The farthest surface a camera can see must fit the depth PNG's 16 bits.
+            const double far_mm = (recipe.distance.hi + 0.5) * model.info.diagonal_mm();
+            if (far_mm / recipe.depth_scale > 65535)
+                throw Error(entry.mesh_path,
+                            "seen from up to " + std::to_string(int(far_mm)) +
+                                " mm, beyond the depth PNG's 65535 × depth_scale = " +
+                                std::to_string(int(65535 * recipe.depth_scale)) +
+                                " mm; raise the recipe's depth_scale or check the unit");
         } catch (const Error& e) {
             if (job.strict) throw;
             warn(e.file(), e.reason() + " — object " + entry.name + " skipped");
