@@ -127,10 +127,11 @@ int run(const Options& opt) {
     std::filesystem::remove_all(opt.out_dir);
     std::filesystem::create_directories(opt.out_dir);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, opt.threads);
-    std::printf("# bench_frame  (%s, %d threads, max_depth %d, clamp indirect %g, rgb %s; load "
-                "average %.2f)\n",
-                opt.mesh.c_str(), opt.threads, opt.max_depth, opt.clamp_indirect,
-                opt.rgb.c_str(), load_average_1min());
+    std::printf(
+        "# bench_frame  (%s, %d threads, max_depth %d, clamp indirect %g, rgb %s; load "
+        "average %.2f)\n",
+        opt.mesh.c_str(), opt.threads, opt.max_depth, opt.clamp_indirect, opt.rgb.c_str(),
+        load_average_1min());
     const OthersLoad others_all;
     Ov9dFrame ov9d(opt);
 
@@ -190,9 +191,10 @@ int run(const Options& opt) {
     std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");
     table.print();
 
-    std::printf("\nEqual quality: ov9d's full-frame time to reach the RMSE Cycles reaches "
-                "(log-log on ov9d's sweep); frame-rate ratio = Cycles' RGB-only time ÷ ov9d's "
-                "full frame:\n");
+    std::printf(
+        "\nEqual quality: ov9d's full-frame time to reach the RMSE Cycles reaches "
+        "(log-log on ov9d's sweep); frame-rate ratio = Cycles' RGB-only time ÷ ov9d's "
+        "full frame:\n");
     Table eq({"Cycles spp", "RMSE", "Cycles render_s", "Cycles sampling s", "ov9d full frame s",
               "ratio (render_s)", "ratio (sampling)"});
     for (size_t i = 0; i < cycles.size(); ++i) {
@@ -201,14 +203,16 @@ int run(const Options& opt) {
         const double by_render = cycles[i].render_s / t, by_sampling = cycles[i].sampling_s / t;
         eq.add({std::to_string(opt.spp[i]), fmt(target), fmt(cycles[i].render_s),
                 fmt(cycles[i].sampling_s), std::isfinite(t) ? fmt(t) : "–",
-                std::isfinite(t) ? fmt(by_render) : "–", std::isfinite(t) ? fmt(by_sampling) : "–"});
-        print_bench_line("frame_equal_quality", {{"cycles_spp", std::to_string(opt.spp[i])},
-                                                 {"rmse", fmt(target, 4)},
-                                                 {"cycles_render_s", fmt(cycles[i].render_s, 4)},
-                                                 {"cycles_sampling_s", fmt(cycles[i].sampling_s, 4)},
-                                                 {"ov9d_frame_s", fmt(t, 4)},
-                                                 {"ratio_render_s", fmt(by_render, 4)},
-                                                 {"ratio_sampling_s", fmt(by_sampling, 4)}});
+                std::isfinite(t) ? fmt(by_render) : "–",
+                std::isfinite(t) ? fmt(by_sampling) : "–"});
+        print_bench_line("frame_equal_quality",
+                         {{"cycles_spp", std::to_string(opt.spp[i])},
+                          {"rmse", fmt(target, 4)},
+                          {"cycles_render_s", fmt(cycles[i].render_s, 4)},
+                          {"cycles_sampling_s", fmt(cycles[i].sampling_s, 4)},
+                          {"ov9d_frame_s", fmt(t, 4)},
+                          {"ratio_render_s", fmt(by_render, 4)},
+                          {"ratio_sampling_s", fmt(by_sampling, 4)}});
     }
     eq.print();
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",

@@ -4,6 +4,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <memory>
+#include <string_view>
+#include <vector>
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/atomic_file.h"
@@ -71,6 +73,20 @@ void write_image_file(const std::string& path, const Image<T>& image, const char
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
     if (!compression.empty()) spec.attribute("Compression", compression);
 
+    // Encoded in memory, then written by write_file_atomic, which checks every write: OIIO
+    // 2.4's file writers report success on a full disk (or past RLIMIT_FSIZE) and would leave a
+    // truncated image in place. A writer without I/O proxies falls back to a temporary file.
+    if (out->supports("ioproxy")) {
+        std::vector<unsigned char> bytes;
+        OIIO::Filesystem::IOVecOutput memory(bytes);
+        bool ok = out->set_ioproxy(&memory) && out->open(path, spec) &&
+                  out->write_image(type, image.pixels.data());
+        ok = out->close() && ok;
+        if (!ok) throw Error(path, "cannot write " + what + ": " + one_line(out->geterror()));
+        write_file_atomic(
+            path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+        return;
+    }
     const std::string temp = temp_path_for(path);
     bool ok = out->open(temp, spec) && out->write_image(type, image.pixels.data());
     ok = out->close() && ok;

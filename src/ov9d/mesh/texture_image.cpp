@@ -11,6 +11,7 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/atomic_file.h"
+#include "ov9d/io/image_file.h"
 
 namespace ov9d {
 
@@ -105,23 +106,12 @@ void write_texture_png(const Texture& texture, const std::string& path) {
             std::size_t(texture.width) * texture.height * std::size_t(texture.channels))
         throw Error(path, "texture '" + texture.source + "' has inconsistent dimensions");
 
-    const std::string temp = temp_path_for(path);
-    auto fail = [&](const std::string& what) {
-        std::remove(temp.c_str());
-        throw Error(path, "cannot write PNG: " + what);
-    };
-    // Created by format name: the temporary's name is not what picks the format.
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out) fail(OIIO::geterror());
-    OIIO::ImageSpec spec(texture.width, texture.height, texture.channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(temp, spec)) fail(out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UINT8, texture.texels.data())) {
-        const std::string message = out->geterror();
-        out->close();
-        fail(message);
-    }
-    if (!out->close()) fail(out->geterror());
-    commit_temp_file(temp, path);
+    Image<std::uint8_t> image;
+    image.width = texture.width;
+    image.height = texture.height;
+    image.channels = texture.channels;
+    image.pixels = texture.texels;
+    write_image_file(path, image, "png", "", "texture PNG");
 }
 
 std::array<std::uint8_t, 4> texel_nearest(const Texture& texture, const Eigen::Vector2f& uv) {

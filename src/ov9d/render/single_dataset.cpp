@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -149,9 +150,9 @@ Mesh ground_plane(const ObjectInfo& info, const Vec3& up, const Vec3& albedo) {
     const Vec3 c = -below * up;
     Mesh mesh;
     mesh.source = "ground plane";
-    for (const Vec3 p : {Vec3(c - s * x - s * y), Vec3(c + s * x - s * y), Vec3(c + s * x + s * y),
-                         Vec3(c - s * x + s * y)})
-        mesh.positions.push_back(p.cast<float>());
+    const std::array<Vec3, 4> corners = {c - s * x - s * y, c + s * x - s * y, c + s * x + s * y,
+                                         c - s * x + s * y};
+    for (const Vec3& p : corners) mesh.positions.push_back(p.cast<float>());
     // Wound so the geometric normal is +up (the renderer shades both sides anyway).
     mesh.triangles = {{0, 2, 1}, {0, 3, 2}};
     if ((x.cross(y)).dot(up) < 0) mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
