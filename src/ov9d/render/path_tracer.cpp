@@ -243,8 +243,9 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
                         img.linear[p] = tracer.background(Vec3::UnitZ(), x, y);
                         continue;
                     }
+                    const PixelDimensionHashes hashes(key);
                     for (int s = 0; s < settings.spp; ++s) {
-                        PixelSampler sampler(key, std::uint32_t(s));
+                        PixelSampler sampler(hashes, std::uint32_t(s));
                         // Uncovered pixels see the environment only: look it up, trace nothing.
                         Rgb L = covered[p] ? tracer.trace(x, y, sampler)
                                            : tracer.trace_background(x, y, sampler);

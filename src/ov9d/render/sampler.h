@@ -43,26 +43,44 @@ inline double to_unit(std::uint32_t x) {
     return (x >> 8) * 0x1.0p-24;
 }  // [0, 1)
 
+// The per-dimension scrambling seeds of one pixel, hash_keys({key, dimension}): the same for
+// every sample of the pixel, so they are computed once per pixel rather than once per sample.
+class PixelDimensionHashes {
+  public:
+    static constexpr int kCached = 64;  // dimensions beyond are hashed on demand
+    explicit PixelDimensionHashes(std::uint64_t key) : key_(key) {
+        for (int d = 0; d < kCached; ++d) hashes_[d] = hash_keys({key, std::uint64_t(d)});
+    }
+    std::uint64_t operator()(std::uint64_t dimension) const {
+        return dimension < kCached ? hashes_[dimension] : hash_keys({key_, dimension});
+    }
+
+  private:
+    std::uint64_t key_;
+    std::uint64_t hashes_[kCached];
+};
+
 class PixelSampler {
   public:
-    // `key` identifies the pixel of a frame (seed, frame, x, y); `sample` the sample index.
-    PixelSampler(std::uint64_t key, std::uint32_t sample) : key_(key), sample_(sample) {}
+    // `hashes` identifies the pixel of a frame (seed, frame, x, y); `sample` the sample index.
+    PixelSampler(const PixelDimensionHashes& hashes, std::uint32_t sample)
+        : hashes_(hashes), sample_(sample) {}
 
     Vec2 next_2d() {
-        const std::uint64_t h = hash_keys({key_, dimension_++});
+        const std::uint64_t h = hashes_(dimension_++);
         const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
         const std::uint32_t x = owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32));
         const std::uint32_t y = owen_scramble(sobol_dim1(index), std::uint32_t(mix64(h)));
         return {to_unit(x), to_unit(y)};
     }
     double next_1d() {
-        const std::uint64_t h = hash_keys({key_, dimension_++});
+        const std::uint64_t h = hashes_(dimension_++);
         const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
         return to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32)));
     }
 
   private:
-    std::uint64_t key_;
+    const PixelDimensionHashes& hashes_;
     std::uint32_t sample_;
     std::uint64_t dimension_ = 0;
 };
