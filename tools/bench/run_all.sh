@@ -17,17 +17,19 @@ wait_max=${OV9D_BENCH_WAIT:-300}
 
 gt_args=(--min-seconds 2)
 rgb_args=()
+frame_args=()
 for arg in "$@"; do
     case $arg in
         --quick)
             gt_args=(--min-seconds 0.3)
             rgb_args+=(--ref-spp 512 --cycles-ref-spp 256 --min-seconds 0.2)
+            frame_args+=(--ref-spp 256 --cycles-ref-spp 128 --spp 16 32 --runs 1)
             out=/tmp/ov9d_bench_results_quick.md ;;  # never over the real results
-        --no-cycles) rgb_args+=(--no-cycles) ;;
+        --no-cycles) rgb_args+=(--no-cycles); frame_args+=(--no-cycles) ;;
         *) echo "unknown argument: $arg" >&2; exit 2 ;;
     esac
 done
-for b in bench_gt bench_rgb bench_memory; do
+for b in bench_gt bench_rgb bench_memory bench_frame; do
     [[ -x $bin/$b ]] || { echo "error: $bin/$b not built (see the header of $0)" >&2; exit 1; }
 done
 
@@ -68,6 +70,7 @@ commit="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(gi
 run bench_gt "$bin/bench_gt" "${gt_args[@]}"
 run bench_rgb "$bin/bench_rgb" "${rgb_args[@]}"
 run bench_memory "$bin/bench_memory"
+run bench_frame "$bin/bench_frame" "${frame_args[@]}"
 
 {
     echo "# Renderer benchmark results"
@@ -78,7 +81,7 @@ run bench_memory "$bin/bench_memory"
     echo "$(blender --version 2>/dev/null | head -1 || echo 'no Blender'). Total $((SECONDS - start)) s;"
     echo "other processes kept ${busy_start}% of the CPUs busy at the start (after waiting ${waited} s)."
     ((busy_start <= 10)) || echo "**The machine was busy: these numbers are pessimistic and noisy.**"
-    for name in bench_gt bench_rgb bench_memory; do
+    for name in bench_gt bench_rgb bench_memory bench_frame; do
         read -r others secs <"$tmp/$name.meta"
         echo
         echo "## $name"
