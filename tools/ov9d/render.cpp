@@ -18,6 +18,7 @@
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset_writer.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/preview.h"
 #include "ov9d/io/rgb_image.h"
@@ -175,22 +176,6 @@ RectLight top_light(double diag_mm, const RigidTransform& cam_from_world) {
     return light;
 }
 
-// OO3D-9D's scene_meta.json: per image, per instance, the object's canonical bbox and symmetries.
-Json scene_meta_json(const ObjectInfo& info) {
-    Json instance = {{"obj_id", info.obj_id},
-                     {"name", info.name},
-                     {"category", info.category},
-                     {"min_x", info.bbox_min_mm.x()},
-                     {"min_y", info.bbox_min_mm.y()},
-                     {"min_z", info.bbox_min_mm.z()},
-                     {"size_x", info.bbox_size_mm.x()},
-                     {"size_y", info.bbox_size_mm.y()},
-                     {"size_z", info.bbox_size_mm.z()},
-                     {"symmetries_discrete", Json::array()},
-                     {"symmetries_continuous", Json::array()}};
-    return Json{{"0", Json::array({instance})}};
-}
-
 struct FramePaths {
     fs::path root, scene;
     std::string rgb_ext;
@@ -251,7 +236,8 @@ void write_frame_files(const FramePaths& paths, const FrameImages& images, const
     SceneGtInfos gt_info;
     for (const ObjectImages& object : images.objects) gt_info[0].push_back(object.gt_info);
     write_scene_gt_info((paths.scene / "scene_gt_info.json").string(), gt_info);
-    write_bop_json((paths.scene / "scene_meta.json").string(), scene_meta_json(info));
+    write_bop_json((paths.scene / "scene_meta.json").string(),
+                   Json{{"0", Json::array({scene_meta_instance(info)})}});
     // Last: scene_gt.json is what marks a scene as present to dataset readers.
     SceneGtInstance gt;
     gt.obj_id = kObjId;

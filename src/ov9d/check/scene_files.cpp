@@ -8,6 +8,7 @@
 #include "ov9d/check/check_inputs.h"
 #include "ov9d/core/error.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/io/dataset.h"
 #include "ov9d/io/json_fields.h"
 
 namespace ov9d::check_detail {
@@ -24,25 +25,6 @@ bool is_file(const fs::path& p) {
 bool is_folder(const fs::path& p) {
     std::error_code ec;
     return fs::is_directory(p, ec);
-}
-
-bool is_scene_dir(const fs::path& dir) {
-    return is_file(dir / "scene_gt.json") || is_file(dir / "scene_camera.json");
-}
-
-// Visible sub-folders in byte order (io/dataset.cpp's rule).
-std::vector<std::string> sub_folders(const fs::path& dir) {
-    std::vector<std::string> names;
-    std::error_code ec;
-    fs::directory_iterator it(dir, ec), end;
-    for (; !ec && it != end; it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        std::error_code type_ec;
-        if (name.empty() || name[0] == '.' || !it->is_directory(type_ec)) continue;
-        names.push_back(name);
-    }
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 std::optional<Json> read_json_finding(const std::string& path, const char* check,
@@ -223,17 +205,7 @@ void check_unreferenced_images(const SceneData& scene, FindingList* findings) {
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> find_scene_dirs(const std::string& root) {
-    std::vector<std::pair<std::string, std::string>> scenes;
-    for (const std::string& top : sub_folders(root)) {
-        if (is_scene_dir(fs::path(root) / top)) {
-            scenes.emplace_back("", top);
-            continue;
-        }
-        for (const std::string& scene : sub_folders(fs::path(root) / top))
-            if (is_scene_dir(fs::path(root) / top / scene)) scenes.emplace_back(top, scene);
-    }
-    std::sort(scenes.begin(), scenes.end());
-    return scenes;
+    return list_scene_dirs(root);
 }
 
 DatasetData read_dataset_files(const std::string& root, const CheckOptions& options,

@@ -61,6 +61,10 @@ std::vector<std::pair<std::string, std::string>> find_scenes(const fs::path& roo
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> list_scene_dirs(const std::string& root) {
+    return find_scenes(root, false);
+}
+
 bool is_bop_dataset(const std::string& root) {
     std::error_code ec;
     if (!fs::is_directory(root, ec)) return false;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ov9d {
@@ -21,6 +22,11 @@ struct DatasetSummary {
     int images = 0;
     int instances = 0;
 };
+
+// (split, scene folder name) of every scene below `root` (a folder with scene_gt.json or
+// scene_camera.json at depth 1, split "", or at depth 2), sorted, hidden folders skipped,
+// without reading any file. Never throws: an unreadable folder counts as empty.
+std::vector<std::pair<std::string, std::string>> list_scene_dirs(const std::string& root);
 
 // True if `root` looks like a BOP dataset (a scene folder with scene_gt.json or scene_camera.json
 // below it, at depth 1 or 2).

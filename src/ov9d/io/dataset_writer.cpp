@@ -79,6 +79,22 @@ std::string DatasetLayout::object_record_path(int obj_id) const {
     return (fs::path(state_dir()) / "objects" / (im_name(obj_id) + ".json")).string();
 }
 
+Json scene_meta_instance(const ObjectInfo& info) {
+    Json instance = {{"obj_id", info.obj_id},
+                     {"name", info.name},
+                     {"category", info.category},
+                     {"min_x", info.bbox_min_mm.x()},
+                     {"min_y", info.bbox_min_mm.y()},
+                     {"min_z", info.bbox_min_mm.z()},
+                     {"size_x", info.bbox_size_mm.x()},
+                     {"size_y", info.bbox_size_mm.y()},
+                     {"size_z", info.bbox_size_mm.z()},
+                     {"symmetries_discrete", Json::array()},
+                     {"symmetries_continuous", Json::array()}};
+    symmetries_to_json(info, &instance);
+    return instance;
+}
+
 bool frame_done(const DatasetLayout& layout, const std::string& split, const std::string& scene,
                 int im_id) {
     std::error_code ec;

@@ -43,6 +43,10 @@ struct FrameRecord {
     Json meta = Json::array();  // scene_meta.json's instances (OO3D-9D: min_x…size_z, symmetries)
 };
 
+// OO3D-9D's scene_meta.json entry of one instance: obj_id, name, category, the canonical bbox
+// (min_x…size_z, mm) and BOP's symmetries (empty lists when none), as OV9D's loader reads it.
+Json scene_meta_instance(const ObjectInfo& info);
+
 // The images of one frame; every pointer set, masks by gt index.
 struct FrameImageFiles {
     const Rgb8Image* rgb = nullptr;

@@ -124,22 +124,6 @@ std::string scene_name(const std::string& object, int part) {
     return object + suffix;
 }
 
-Json scene_meta_instance(const ObjectInfo& info) {
-    Json instance = {{"obj_id", info.obj_id},
-                     {"name", info.name},
-                     {"category", info.category},
-                     {"min_x", info.bbox_min_mm.x()},
-                     {"min_y", info.bbox_min_mm.y()},
-                     {"min_z", info.bbox_min_mm.z()},
-                     {"size_x", info.bbox_size_mm.x()},
-                     {"size_y", info.bbox_size_mm.y()},
-                     {"size_z", info.bbox_size_mm.z()},
-                     {"symmetries_discrete", Json::array()},
-                     {"symmetries_continuous", Json::array()}};
-    symmetries_to_json(info, &instance);
-    return instance;
-}
-
 // A square of side 20 diagonals under the object, touching its bbox from below.
 Mesh ground_plane(const ObjectInfo& info, const Vec3& up, const Vec3& albedo) {
     const Vec3 half = info.bbox_size_mm / 2;
