@@ -176,17 +176,44 @@ RectLight top_light(double diag_mm, const RigidTransform& cam_from_world) {
     return light;
 }
 
-struct FramePaths {
-    fs::path root, scene;
-    std::string rgb_ext;
-    std::string file(const char* folder, const std::string& name) const {
-        return (scene / folder / name).string();
-    }
-};
-
-void write_dataset_files(const FramePaths& paths, const Model& model, const std::string& mesh,
-                         const Camera& camera) {
+// The library's resumable dataset writer with one frame: the layout `render single` writes.
+void write_one_frame_dataset(const DatasetLayout& layout, const std::string& scene,
+                             const Model& model, const std::string& mesh, const Camera& camera,
+                             const FrameImages& images) {
     const ObjectInfo& info = model.info;
+    const DepthImage depth =
+        depth_mm_to_png(images.depth_mm, images.width, images.height, kDepthScale);
+    const std::string depth_path = layout.image_path("train", scene, "depth", 0, ".png");
+    if (std::count(depth.pixels.begin(), depth.pixels.end(), 65535))
+        warn(depth_path, "depths beyond 6553.5 mm are clamped; lower --distance");
+    FrameImageFiles files;
+    files.rgb = &images.rgb8;
+    files.depth = &depth;
+    files.nocs = &images.nocs;
+    FrameRecord record;
+    record.camera.K = camera.K;
+    record.camera.depth_scale = kDepthScale;
+    record.camera.cam_from_world = camera.cam_from_world;
+    for (const ObjectImages& object : images.objects) {
+        files.masks.push_back(&object.mask);
+        files.masks_visib.push_back(&object.mask_visib);
+        SceneGtInstance gt;
+        gt.obj_id = kObjId;
+        gt.cam_from_model = camera.cam_from_world;  // world = model frame
+        record.gt.push_back(gt);
+        record.gt_info.push_back(object.gt_info);
+        record.meta.push_back(scene_meta_instance(info));
+    }
+    write_frame(layout, "train", scene, 0, files, record);
+    write_scene_files(layout, "train", scene);
+
+    make_folder(fs::path(layout.root) / "models");
+    write_bop_ply(model, layout.model_path(kObjId));
+    write_object_record(layout, info,
+                        {{"name", info.name},
+                         {"category", info.category},
+                         {"mesh", mesh},
+                         {"symmetry_class", symmetry_class_name(info.symmetry_class())}});
     CameraJson camera_json;
     camera_json.fx = camera.fx();
     camera_json.fy = camera.fy();
@@ -195,54 +222,7 @@ void write_dataset_files(const FramePaths& paths, const Model& model, const std:
     camera_json.width = camera.width;
     camera_json.height = camera.height;
     camera_json.depth_scale = kDepthScale;
-    write_camera_json((paths.root / "camera.json").string(), camera_json);
-
-    const Json objects = {{std::to_string(kObjId),
-                           {{"name", info.name},
-                            {"category", info.category},
-                            {"mesh", mesh},
-                            {"symmetry_class", symmetry_class_name(info.symmetry_class())}}}};
-    write_bop_json((paths.root / "objects.json").string(), objects);
-    write_bop_json((paths.root / "class_list.json").string(), Json::array({info.category}));
-
-    write_bop_ply(model, (paths.root / "models" / "obj_000001.ply").string());
-    const ModelsInfo models_info = {{kObjId, info}};
-    write_models_info((paths.root / "models" / "models_info.json").string(), models_info);
-    write_models_info((paths.root / "models_info_with_symmetry.json").string(), models_info);
-}
-
-void write_frame_files(const FramePaths& paths, const FrameImages& images, const Camera& camera,
-                       const ObjectInfo& info) {
-    write_rgb_image(paths.file("rgb", "000000" + paths.rgb_ext), images.rgb8);
-    const std::string depth_path = paths.file("depth", "000000.png");
-    const DepthImage depth =
-        depth_mm_to_png(images.depth_mm, images.width, images.height, kDepthScale);
-    if (std::count(depth.pixels.begin(), depth.pixels.end(), 65535))
-        warn(depth_path, "depths beyond 6553.5 mm are clamped; lower --distance");
-    write_depth_png(depth_path, depth);
-    write_nocs_png(paths.file("nocs", "000000.png"), images.nocs);
-    for (size_t g = 0; g < images.objects.size(); ++g) {
-        char name[32];
-        std::snprintf(name, sizeof name, "000000_%06zu.png", g);
-        write_mask_png(paths.file("mask", name), images.objects[g].mask);
-        write_mask_png(paths.file("mask_visib", name), images.objects[g].mask_visib);
-    }
-
-    SceneCamera scene_camera;
-    scene_camera.K = camera.K;
-    scene_camera.depth_scale = kDepthScale;
-    scene_camera.cam_from_world = camera.cam_from_world;
-    write_scene_camera((paths.scene / "scene_camera.json").string(), {{0, scene_camera}});
-    SceneGtInfos gt_info;
-    for (const ObjectImages& object : images.objects) gt_info[0].push_back(object.gt_info);
-    write_scene_gt_info((paths.scene / "scene_gt_info.json").string(), gt_info);
-    write_bop_json((paths.scene / "scene_meta.json").string(),
-                   Json{{"0", Json::array({scene_meta_instance(info)})}});
-    // Last: scene_gt.json is what marks a scene as present to dataset readers.
-    SceneGtInstance gt;
-    gt.obj_id = kObjId;
-    gt.cam_from_model = camera.cam_from_world;  // world = model frame
-    write_scene_gt((paths.scene / "scene_gt.json").string(), {{0, {gt}}});
+    write_dataset_root_files(layout, camera_json, {info.category});
 }
 
 int render_frame_command(const FrameOptions& opt) {
@@ -252,11 +232,12 @@ int render_frame_command(const FrameOptions& opt) {
                                : opt.unit.empty()  ? 1.0
                                                    : unit_scale_to_mm(opt.unit);
     const std::string name = opt.name.empty() ? object_name(opt.object) : opt.name;
-    FramePaths paths;
-    paths.root = opt.out;
-    paths.scene = paths.root / "train" / (name + "_000");
-    paths.rgb_ext = rgb_extension(parse_rgb_format(opt.rgb));
-    check_output_folder(paths.root, paths.scene.filename().string(), opt.force);
+    DatasetLayout layout;
+    layout.root = opt.out;
+    layout.rgb_ext = rgb_extension(parse_rgb_format(opt.rgb));
+    const std::string scene = name + "_000";
+    const fs::path root = opt.out;
+    check_output_folder(root, scene, opt.force);
 
     auto start = Clock::now();
     Model model = canonicalize(load_mesh(opt.object), scale_to_mm);
@@ -306,25 +287,22 @@ int render_frame_command(const FrameOptions& opt) {
     stage("rgb", images.timings.rgb_s, rgb_detail);
 
     start = Clock::now();
-    for (const char* folder : {"rgb", "depth", "nocs", "mask", "mask_visib"})
-        make_folder(paths.scene / folder);
-    make_folder(paths.root / "models");
-    write_file_atomic((paths.root / kFrameMarker).string(), "{\"command\": \"render frame\"}\n");
-    write_dataset_files(paths, model, opt.object, camera);
-    write_frame_files(paths, images, camera, model.info);
+    make_folder(root);
+    write_file_atomic((root / kFrameMarker).string(), "{\"command\": \"render frame\"}\n");
+    write_one_frame_dataset(layout, scene, model, opt.object, camera, images);
     PreviewInputs preview;
     preview.rgb = &images.rgb8;
     preview.depth_mm = &images.depth_mm;
     preview.nocs = &images.nocs;
     for (const ObjectImages& object : images.objects)
         preview.masks_visib.push_back(&object.mask_visib);
-    write_preview_png((paths.root / "preview.png").string(), preview);
+    write_preview_png((root / "preview.png").string(), preview);
     stage("write", seconds_since(start));
 
     const SceneGtInfo& gt_info = images.objects.at(0).gt_info;
     std::printf("%s: %d×%d, %d spp, %d object pixels (visib_fract %.3f) -> %s in %.2f s\n",
                 name.c_str(), camera.width, camera.height, opt.spp, gt_info.px_count_visib,
-                gt_info.visib_fract, paths.root.string().c_str(), seconds_since(start_all));
+                gt_info.visib_fract, root.string().c_str(), seconds_since(start_all));
     return 0;
 }
 
