@@ -84,12 +84,7 @@ class Ov9dFrame {
             const auto t0 = Clock::now();
             const DepthImage depth =
                 depth_mm_to_png(images.depth_mm, images.width, images.height, 0.1);
-            FrameImageFiles files;
-            files.rgb = &images.rgb8;
-            files.depth = &depth;
-            files.nocs = &images.nocs;
-            files.masks = {&images.objects[0].mask};
-            files.masks_visib = {&images.objects[0].mask_visib};
+            const FrameImageFiles files = frame_image_files(images, depth);
             FrameRecord record;
             record.camera.K = camera_.K;
             record.camera.depth_scale = 0.1;

@@ -186,17 +186,12 @@ void write_one_frame_dataset(const DatasetLayout& layout, const std::string& sce
     const std::string depth_path = layout.image_path("train", scene, "depth", 0, ".png");
     if (std::count(depth.pixels.begin(), depth.pixels.end(), 65535))
         warn(depth_path, "depths beyond 6553.5 mm are clamped; lower --distance");
-    FrameImageFiles files;
-    files.rgb = &images.rgb8;
-    files.depth = &depth;
-    files.nocs = &images.nocs;
+    const FrameImageFiles files = frame_image_files(images, depth);
     FrameRecord record;
     record.camera.K = camera.K;
     record.camera.depth_scale = kDepthScale;
     record.camera.cam_from_world = camera.cam_from_world;
     for (const ObjectImages& object : images.objects) {
-        files.masks.push_back(&object.mask);
-        files.masks_visib.push_back(&object.mask_visib);
         SceneGtInstance gt;
         gt.obj_id = kObjId;
         gt.cam_from_model = camera.cam_from_world;  // world = model frame

@@ -212,17 +212,22 @@ void write_dataset_root_files(const DatasetLayout& layout, const CameraJson& cam
 }
 
 int remove_stale_temporaries(const std::string& folder) {
-    int removed = 0;
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) return 0;
+    // Collected first: removing entries while a recursive iterator walks them is unspecified.
+    std::vector<fs::path> stale;
     for (auto it = fs::recursive_directory_iterator(folder, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         const std::string name = it->path().filename().string();
+        std::error_code type_ec;
         if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos &&
-            it->is_regular_file(ec)) {
-            std::error_code rm;
-            if (fs::remove(it->path(), rm)) ++removed;
-        }
+            it->is_regular_file(type_ec))
+            stale.push_back(it->path());
+    }
+    int removed = 0;
+    for (const fs::path& path : stale) {
+        std::error_code rm;
+        removed += fs::remove(path, rm) ? 1 : 0;
     }
     return removed;
 }

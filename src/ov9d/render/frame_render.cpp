@@ -23,6 +23,18 @@ MaskImage mask_image(std::vector<std::uint8_t> pixels, int width, int height) {
 
 }  // namespace
 
+FrameImageFiles frame_image_files(const FrameImages& images, const DepthImage& depth) {
+    FrameImageFiles files;
+    files.rgb = &images.rgb8;
+    files.depth = &depth;
+    files.nocs = &images.nocs;
+    for (const ObjectImages& object : images.objects) {
+        files.masks.push_back(&object.mask);
+        files.masks_visib.push_back(&object.mask_visib);
+    }
+    return files;
+}
+
 SceneGtInfo scene_gt_info_of(const ObjectGt& object) {
     SceneGtInfo info;
     info.bbox_obj = object.bbox_obj;

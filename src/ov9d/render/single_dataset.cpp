@@ -236,18 +236,13 @@ void render_view(const EmbreeDevice& device, const SingleRecipe& recipe,
     const auto start = Clock::now();
     const DepthImage depth =
         depth_mm_to_png(images.depth_mm, images.width, images.height, recipe.depth_scale);
-    FrameImageFiles files;
-    files.rgb = &images.rgb8;
-    files.depth = &depth;
-    files.nocs = &images.nocs;
+    const FrameImageFiles files = frame_image_files(images, depth);
     FrameRecord record;
     record.camera.K = camera.K;
     record.camera.depth_scale = recipe.depth_scale;
     record.camera.cam_from_world = cam_from_world;
-    // Only the annotated object: the ground plane is scenery.
+    // The one annotated object; a ground plane is scenery (no gt entry, no masks).
     const ObjectImages& object = images.objects.at(0);
-    files.masks.push_back(&object.mask);
-    files.masks_visib.push_back(&object.mask_visib);
     SceneGtInstance gt;
     gt.obj_id = info.obj_id;
     gt.cam_from_model = cam_from_world;  // world = model frame
