@@ -22,4 +22,7 @@ void add_render_single_command(CLI::App& render, Action* action);
 // Registers `ov9d check DATASET` (tools/ov9d/check.cpp).
 void add_check_command(CLI::App& app, Action* action);
 
+// Registers `ov9d estimate` (tools/ov9d/estimate.cpp).
+void add_estimate_command(CLI::App& app, Action* action);
+
 }  // namespace ov9d::cli

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <string_view>
 
 namespace ov9d {
 
@@ -21,6 +22,16 @@ inline std::uint64_t mix64(std::uint64_t x) {
 inline std::uint64_t hash_keys(std::initializer_list<std::uint64_t> keys) {
     std::uint64_t h = 0x6a09e667f3bcc909ULL;
     for (std::uint64_t k : keys) h = mix64(h ^ mix64(k + 0x9e3779b97f4a7c15ULL));
+    return h;
+}
+
+// FNV-1a of a name (an object, a scene folder), so keys follow names, not list positions.
+inline std::uint64_t string_key(std::string_view name) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : name) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
     return h;
 }
 

@@ -71,12 +71,7 @@ ViewLight draw_light(Rng& rng, const LightsRecipe& recipe, const Vec3& up, doubl
 }  // namespace
 
 std::uint64_t object_key(std::string_view name) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : name) {
-        h ^= c;
-        h *= 0x100000001b3ULL;
-    }
-    return h;
+    return string_key(name);
 }
 
 SingleView sample_single_view(const SingleRecipe& recipe, double diagonal_mm, std::uint64_t seed,
