@@ -25,4 +25,7 @@ void add_check_command(CLI::App& app, Action* action);
 // Registers `ov9d estimate` (tools/ov9d/estimate.cpp).
 void add_estimate_command(CLI::App& app, Action* action);
 
+// Registers `ov9d eval` (tools/ov9d/eval.cpp).
+void add_eval_command(CLI::App& app, Action* action);
+
 }  // namespace ov9d::cli

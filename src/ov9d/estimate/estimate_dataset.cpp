@@ -17,6 +17,7 @@
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
+#include "ov9d/io/objects_json.h"
 
 namespace fs = std::filesystem;
 
@@ -43,27 +44,6 @@ struct ImageTask {
     SceneCamera camera;
     std::vector<SceneGtInstance> instances;
 };
-
-std::map<int, std::string> read_categories(const std::string& root) {
-    std::map<int, std::string> categories;
-    const fs::path path = fs::path(root) / "objects.json";
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return categories;
-    const Json objects = read_json(path.string());
-    if (!objects.is_object()) throw Error(path.string(), "expected an object keyed by obj_id");
-    for (const auto& [key, entry] : objects.items()) {
-        if (!entry.is_object() || !entry.contains("category") || !entry["category"].is_string())
-            throw Error(path.string(), "obj " + key + ": expected {\"category\": \"…\", …}");
-        int id = 0;
-        try {
-            id = std::stoi(key);
-        } catch (const std::exception&) {
-            throw Error(path.string(), "key '" + key + "' is not an obj_id");
-        }
-        categories[id] = entry["category"].get<std::string>();
-    }
-    return categories;
-}
 
 std::vector<ImageTask> list_images(const std::string& root) {
     const auto scenes = list_scene_dirs(root);
@@ -202,7 +182,7 @@ EstimateReport estimate_dataset(const EstimateJob& job) {
         if (!fs::is_directory(job.nocs, ec))
             throw Error(job.nocs, "the NOCS predictions folder does not exist");
     }
-    const std::map<int, std::string> categories = read_categories(job.dataset);
+    const std::map<int, std::string> categories = read_object_categories(job.dataset);
     const std::vector<ImageTask> tasks = list_images(job.dataset);
     if (job.on_start) job.on_start(tasks.size());
 

@@ -1,0 +1,28 @@
+// Convex polyhedra as lists of face polygons, clipped by half-spaces: what the exact IoU of two
+// oriented boxes needs (their intersection is one box clipped by the other's six planes).
+#pragma once
+
+#include <vector>
+
+#include "ov9d/core/transform.h"
+
+namespace ov9d {
+
+struct ConvexPolyhedron {
+    // Each face's vertices in counter-clockwise order seen from outside.
+    std::vector<std::vector<Vec3>> faces;
+};
+
+// The box [−size/2, size/2] in its own frame, mapped by (R, t).
+ConvexPolyhedron box_polyhedron(const Mat3& R, const Vec3& t, const Vec3& size);
+
+// Keeps the part where normal · x ≤ offset, closing the cut with a new face. `eps` (length)
+// decides which vertices lie on the plane: a plane that cuts nothing leaves the polyhedron
+// as it is, and one that leaves nothing gives an empty one (no faces), so touching or
+// coincident faces are neither lost nor counted twice.
+ConvexPolyhedron clip(const ConvexPolyhedron& poly, const Vec3& normal, double offset, double eps);
+
+// By the divergence theorem over the faces; 0 for an empty polyhedron.
+double volume(const ConvexPolyhedron& poly);
+
+}  // namespace ov9d

@@ -1,0 +1,100 @@
+#include "ov9d/eval/eval_instances.h"
+
+#include <filesystem>
+#include <optional>
+#include <tuple>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "ov9d/core/error.h"
+#include "ov9d/eval/symmetric_iou.h"
+#include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset.h"
+#include "ov9d/io/objects_json.h"
+
+namespace fs = std::filesystem;
+
+namespace ov9d {
+
+void compute_errors(std::vector<EvalInstance>* instances,
+                    const std::map<int, SymmetryModel>& symmetries, IouKind iou_kind, int threads) {
+    std::optional<tbb::global_control> limit;
+    if (threads > 0)
+        limit.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    tbb::parallel_for(std::size_t(0), instances->size(), [&](std::size_t i) {
+        EvalInstance& e = (*instances)[i];
+        if (!e.posed) return;
+        const SymmetryModel& sym = symmetries.at(e.obj_id);
+        const RigidTransform gt = e.gt.cam_from_model(), pred = e.pred.cam_from_model();
+        const PoseError err = symmetric_pose_error(sym, gt, pred);
+        e.rotation_deg = err.rotation_deg;
+        e.translation_mm = err.translation_mm;
+        e.iou = symmetric_iou(sym, e.gt, e.pred, iou_kind);
+        e.relative = gt.inverse() * pred;
+    });
+}
+
+EvalInput match_predictions(const std::string& dataset, const PredictionsFile& predictions,
+                            IouKind iou_kind, int threads) {
+    const std::string info_path = (fs::path(dataset) / "models" / "models_info.json").string();
+    const ModelsInfo models = read_models_info(info_path);
+    const std::map<int, std::string> categories = read_object_categories(dataset);
+    const auto scenes = list_scene_dirs(dataset);
+    if (scenes.empty()) throw Error(dataset, "no scene folders (with scene_gt.json) found");
+
+    using Key = std::tuple<std::string, std::string, int, int>;
+    std::map<Key, const Prediction*> by_key;
+    for (const Prediction& p : predictions.predictions)
+        if (!by_key.emplace(Key{p.split, p.scene, p.im_id, p.gt_index}, &p).second)
+            throw Error("", "two predictions for " + (p.split.empty() ? "" : p.split + "/") +
+                                p.scene + " im " + std::to_string(p.im_id) + " gt " +
+                                std::to_string(p.gt_index));
+
+    EvalInput input;
+    std::size_t matched = 0;
+    for (const auto& [split, scene] : scenes) {
+        const fs::path dir =
+            split.empty() ? fs::path(dataset) / scene : fs::path(dataset) / split / scene;
+        const std::string gt_path = (dir / "scene_gt.json").string();
+        for (const auto& [im_id, gts] : read_scene_gt(gt_path)) {
+            for (std::size_t g = 0; g < gts.size(); ++g) {
+                const int obj_id = gts[g].obj_id;
+                auto model = models.find(obj_id);
+                if (model == models.end())
+                    throw Error(info_path,
+                                "no entry for obj_id " + std::to_string(obj_id) + " of " + gt_path);
+                if (!input.symmetries.count(obj_id))
+                    input.symmetries[obj_id] = symmetry_model(model->second);
+                EvalInstance e;
+                e.split = split;
+                e.scene = scene;
+                e.im_id = im_id;
+                e.gt_index = int(g);
+                e.obj_id = obj_id;
+                auto c = categories.find(obj_id);
+                e.category = c != categories.end() ? c->second : "obj_" + std::to_string(obj_id);
+                e.symmetry_class = input.symmetries[obj_id].symmetry_class;
+                e.gt = box_pose(model->second, gts[g].cam_from_model);
+                auto p = by_key.find(Key{split, scene, im_id, int(g)});
+                if (p == by_key.end()) {
+                    e.status = "no prediction";
+                } else {
+                    ++matched;
+                    const Prediction& pred = *p->second;
+                    if (pred.obj_id != obj_id) ++input.obj_id_mismatches;
+                    e.status = pred.fit.status;
+                    e.posed = pred.fit.ok;
+                    e.pred = pred.fit.pose;
+                    e.score = pred.fit.score;
+                }
+                input.instances.push_back(std::move(e));
+            }
+        }
+    }
+    input.unmatched_predictions = int(predictions.predictions.size() - matched);
+    compute_errors(&input.instances, input.symmetries, iou_kind, threads);
+    return input;
+}
+
+}  // namespace ov9d

@@ -1,0 +1,161 @@
+// `ov9d eval` end to end: the bundled examples rendered small, predictions made from their own
+// ground truth (100% everywhere, in every IoU mode and with --compat nocs), the estimator's
+// oracle run scored the same way, and bad input refused with one error line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../cli/run_cli.h"
+#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/bop_json.h"
+#include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset.h"
+#include "ov9d/io/image_file.h"
+
+namespace ov9d::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EvalCli : public ::testing::Test {
+  public:
+    static void SetUpTestSuite() {
+        root_ = new std::string(make_temp_dir("eval_cli"));
+        write_text(*root_ + "/recipe.json",
+                   R"({"views": 4, "camera": {"width": 96, "height": 72}, "spp": 1, "seed": 2})");
+        const std::string src = OV9D_SOURCE_DIR;
+        const CliResult r = run_ov9d("render single --objects '" + src + "/examples/objects' " +
+                                     "--annotations '" + src + "/annotations' --recipe '" + *root_ +
+                                     "/recipe.json' --out '" + *root_ + "/ds'");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(*root_);
+        delete root_;
+    }
+    static std::string ds() { return *root_ + "/ds"; }
+    static std::string root() { return *root_; }
+
+    // predictions.json holding the ground truth, turned by 0.001° about x: exact for every
+    // threshold, but not bit-equal, where utils.py's unclipped arccos would give NaN.
+    static std::string write_truth_predictions() {
+        const ModelsInfo models = read_models_info(ds() + "/models/models_info.json");
+        PredictionsFile f;
+        f.method = "truth";
+        for (const auto& [split, scene] : list_scene_dirs(ds()))
+            for (const auto& [im, gts] :
+                 read_scene_gt(ds() + "/" + split + "/" + scene + "/scene_gt.json"))
+                for (std::size_t g = 0; g < gts.size(); ++g) {
+                    Prediction p;
+                    p.split = split;
+                    p.scene = scene;
+                    p.im_id = im;
+                    p.gt_index = int(g);
+                    p.obj_id = gts[g].obj_id;
+                    p.fit.ok = true;
+                    p.fit.status = "ok";
+                    p.fit.score = 1;
+                    p.fit.pose.R =
+                        gts[g].cam_from_model.R * axis_angle(Vec3::UnitX(), 1e-3 * M_PI / 180);
+                    p.fit.pose.t = gts[g].cam_from_model.t;
+                    p.fit.pose.size = models.at(p.obj_id).bbox_size_mm;
+                    f.predictions.push_back(p);
+                }
+        const std::string path = root() + "/truth.json";
+        write_predictions_json(path, f);
+        return path;
+    }
+
+  private:
+    static std::string* root_;
+};
+std::string* EvalCli::root_ = nullptr;
+
+void expect_all_one(const Json& values, const std::string& where) {
+    for (const auto& [name, v] : values.items()) {
+        if (name == "instances" || name == "posed" || name.find("rotation") != std::string::npos ||
+            name.find("translation") != std::string::npos || name == "mean_iou")
+            continue;
+        ASSERT_TRUE(v.is_number()) << where << " " << name;
+        EXPECT_NEAR(v.get<double>(), 1.0, 1e-9) << where << " " << name;
+    }
+}
+
+TEST_F(EvalCli, TheGroundTruthScoresOneHundredPercentEverywhere) {
+    const std::string pred = write_truth_predictions();
+    for (const std::string iou : {"oriented", "aabb"}) {
+        const std::string out = root() + "/report_" + iou;
+        const CliResult r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + pred + "' --out '" +
+                                     out + "' --iou " + iou + " --compat nocs");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_NE(r.out.find("| **mean** | 16 | 100.0 | 100.0 | 100.0 | 100.0 | 100.0 | 100.0 | "
+                             "100.0 | 100.0 | 100.0 | 100.0 |"),
+                  std::string::npos)
+            << r.out;
+        const Json report = read_json(out + "/report.json");
+        EXPECT_EQ(report["instances"], 16);
+        EXPECT_EQ(report["posed"], 16);
+        expect_all_one(report["overall"], iou + " overall");
+        for (const auto& [c, m] : report["categories"].items()) expect_all_one(m, c);
+        for (const auto& [cls, block] : report["symmetry_classes"].items())
+            expect_all_one(block["mean"], cls);
+        EXPECT_NEAR(report["compat_nocs"]["mean"]["iou_ap"]["IoU75"].get<double>(), 1.0, 1e-9);
+        EXPECT_NEAR(report["compat_nocs"]["mean"]["pose_ap"]["5°5cm"].get<double>(), 1.0, 1e-9);
+        // The curves: precision 1 from threshold 0 on, as pictures too.
+        EXPECT_EQ(report["curves"]["can"]["rotation_precision"][0], 0.0);  // 0.001° > 0°
+        EXPECT_EQ(report["curves"]["can"]["rotation_precision"][1], 1.0);  // ≤ 0.5°
+        const Image<std::uint8_t> png =
+            read_image_file<std::uint8_t>(out + "/curves.png", "png", 3, "curves");
+        EXPECT_GT(png.width, 1000);
+        std::ifstream svg(out + "/curves.svg");
+        std::stringstream ss;
+        ss << svg.rdbuf();
+        EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+        EXPECT_NE(ss.str().find(">teapot</text>"), std::string::npos);
+        std::ifstream csv(out + "/instances.csv");
+        std::string header;
+        std::getline(csv, header);
+        EXPECT_EQ(header,
+                  "split,scene,im_id,gt_index,obj_id,category,symmetry,status,rotation_deg,"
+                  "translation_cm,iou");
+    }
+}
+
+TEST_F(EvalCli, ScoresTheEstimatorsOracleAndCountsMissingPredictions) {
+    const CliResult est =
+        run_ov9d("estimate --dataset '" + ds() + "' --out '" + root() + "/o.json'");
+    ASSERT_EQ(est.exit_code, 0) << est.err;
+    // Drop one prediction: it counts as a miss, "no prediction".
+    Json j = read_json(root() + "/o.json");
+    j["predictions"].erase(j["predictions"].begin());
+    write_text(root() + "/o_minus.json", j.dump());
+    const CliResult r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + root() +
+                                 "/o_minus.json' --out '" + root() + "/rep'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Json report = read_json(root() + "/rep/report.json");
+    EXPECT_EQ(report["posed"], 15);
+    EXPECT_EQ(report["failures"]["no prediction"], 1);
+    // The oracle's poses are exact: only the missing one fails 5°2cm, in its category of 4.
+    EXPECT_NEAR(report["overall"]["5°2cm"].get<double>(), (3 * 1.0 + 0.75) / 4, 1e-9);
+}
+
+TEST_F(EvalCli, BadInputIsOneErrorLine) {
+    const std::string out = " --out '" + root() + "/bad'";
+    CliResult r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + root() + "/none.json'" + out);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("error: " + root() + "/none.json"), std::string::npos) << r.err;
+    write_text(root() + "/broken.json", R"({"predictions": [{"scene": "x"}]})");
+    r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + root() + "/broken.json'" + out);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("prediction 0: "), std::string::npos) << r.err;
+    r = run_ov9d("eval --dataset '" + root() + "/nowhere' --pred '" + write_truth_predictions() +
+                 "'" + out);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("models_info.json"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(root() + "/bad/report.json"));
+}
+
+}  // namespace
+}  // namespace ov9d::test
