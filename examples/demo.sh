@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The demo: the bundled example objects, rendered with OO3D-9D's single-object recipe (10 views
 # each instead of 1000) into a BOP dataset with RGB-D, masks, NOCS and 9D ground truth, then
-# verified with `ov9d check`, and posed again from its depth and masks by the estimators: the PCA
-# baseline, and NOCS → Umeyama + RANSAC on the dataset's own NOCS maps, clean and corrupted
-# (σ 0.01 noise, 30% outliers). Writes demo-out/oo3d9d_single/contact_sheet.png to look at and
-# demo-out/predictions_*.json.
+# verified with `ov9d check`, posed again from its depth and masks by the estimators (the PCA
+# baseline, and NOCS → Umeyama + RANSAC on the dataset's own NOCS maps, clean and corrupted:
+# σ 0.01 noise, 30% outliers), scored by `ov9d eval`, and drawn by `ov9d vis`. Prints the
+# table; writes demo-out/ (dataset, predictions, reports, pictures).
 set -euo pipefail
 ov9d=${1:-build/ov9d}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,12 +27,26 @@ echo
 echo
 "$ov9d" info "$dataset"
 echo
-"$ov9d" estimate --dataset "$dataset" --method pca --out "$out/predictions_pca.json"
+for method in pca oracle noisy; do
+    case $method in
+        pca) args=(--method pca) ;;
+        oracle) args=(--method nocs --nocs gt) ;;
+        noisy) args=(--method nocs --nocs gt --noise 0.01 --outliers 0.3) ;;
+    esac
+    "$ov9d" estimate --dataset "$dataset" "${args[@]}" --out "$out/predictions_$method.json"
+    "$ov9d" eval --dataset "$dataset" --pred "$out/predictions_$method.json" \
+        --out "$out/report_$method" >"$out/eval_$method.txt"
+    echo
+done
+"$ov9d" vis --dataset "$dataset" --pred "$out/predictions_pca.json" --out "$out/vis_pca" \
+    --max-images 4
 echo
-"$ov9d" estimate --dataset "$dataset" --method nocs --nocs gt --out "$out/predictions_oracle.json"
+# The table: OV9D's metrics (mean over categories, %) for each estimator.
+echo "| estimator | IoU25 | IoU50 | IoU75 | 5°2cm | 5°5cm | 10°5cm | 10°10cm | Rel 5°5cm | Rel 10°5cm | Rel 10°10cm |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+for method in pca oracle noisy; do
+    grep -m1 '^| \*\*mean\*\*' "$out/eval_$method.txt" | sed "s/^| \*\*mean\*\* | [0-9]* |/| $method |/"
+done
 echo
-"$ov9d" estimate --dataset "$dataset" --method nocs --nocs gt --noise 0.01 --outliers 0.3 \
-    --out "$out/predictions_noisy.json"
-echo
-echo "contact sheet (one row per object, its views): $dataset/contact_sheet.png"
-echo "(scoring the predictions, ov9d eval, is the next issue)"
+echo "reports: $out/report_{pca,oracle,noisy}/ (report.md, report.json, curves.png, instances.csv)"
+echo "pictures: $dataset/contact_sheet.png, $out/vis_pca/ (boxes: truth green, PCA blue)"

@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "../cli/run_cli.h"
+#include "ov9d/estimate/nocs_source.h"
 #include "ov9d/estimate/predictions.h"
+#include "ov9d/eval/pose_overlay.h"
+#include "ov9d/eval/symmetry_model.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
@@ -155,6 +158,50 @@ TEST_F(EvalCli, BadInputIsOneErrorLine) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("models_info.json"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(root() + "/bad/report.json"));
+}
+
+TEST_F(EvalCli, VisDrawsTheBoxesWhereTheyProjectAndTheNocsAsItIs) {
+    const std::string out = root() + "/vis";
+    const CliResult r = run_ov9d("vis --dataset '" + ds() + "' --out '" + out +
+                                 "' --scenes can_001_000 --im-ids 0,2");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("vis: 2 images"), std::string::npos) << r.out;
+    const std::string scene = ds() + "/train/can_001_000";
+    const Image<std::uint8_t> png =
+        read_image_file<std::uint8_t>(out + "/train/can_001_000/000002.png", "png", 3, "vis");
+    ASSERT_EQ(png.width, 2 * 96);  // boxes, NOCS (truth); no prediction panel
+    const int band = png.height - 72;
+    // A corner of the ground-truth box, projected: the pixel holding it is drawn green.
+    const SceneGtInstance gt = read_scene_gt(scene + "/scene_gt.json").at(2)[0];
+    const SceneCamera cam = read_scene_camera(scene + "/scene_camera.json").at(2);
+    const ModelsInfo models = read_models_info(ds() + "/models/models_info.json");
+    const Pose9D box = box_pose(models.at(gt.obj_id), gt.cam_from_model);
+    int green_corners = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 s(corner & 1 ? 0.5 : -0.5, corner & 2 ? 0.5 : -0.5, corner & 4 ? 0.5 : -0.5);
+        const Vec3 p = cam.K * (box.R * s.cwiseProduct(box.size) + box.t);
+        const int u = int(std::floor(p.x() / p.z())), v = int(std::floor(p.y() / p.z()));
+        if (u < 0 || v < 0 || u >= 96 || v >= 72) continue;
+        bool green = false;
+        for (int dv = -1; dv <= 1; ++dv)
+            for (int du = -1; du <= 1; ++du) {
+                const int x = std::clamp(u + du, 0, 95), y = std::clamp(v + dv, 0, 71);
+                green |= png.at(x, band + y, 1) > 200 && png.at(x, band + y, 0) < 60;
+            }
+        green_corners += green;
+    }
+    EXPECT_GE(green_corners, 6);
+    // The truth NOCS panel is the dataset's NOCS map, in 8 bits.
+    const Image<std::uint8_t> nocs8 = nocs_to_rgb8(read_dataset_nocs(scene, 2));
+    for (int y = 0; y < 72; ++y)
+        for (int x = 0; x < 96; ++x)
+            for (int c = 0; c < 3; ++c)
+                ASSERT_EQ(png.at(96 + x, band + y, c), nocs8.at(x, y, c)) << x << "," << y;
+    EXPECT_TRUE(fs::exists(out + "/train/can_001_000/contact_sheet.png"));
+    const CliResult bad =
+        run_ov9d("vis --dataset '" + ds() + "' --out '" + out + "' --scenes nothing_000");
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.err.find("no scene 'nothing_000'"), std::string::npos) << bad.err;
 }
 
 }  // namespace

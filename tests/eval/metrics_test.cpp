@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "ov9d/core/rng.h"
 #include "ov9d/eval/eval_report.h"
 #include "ov9d/eval/metrics.h"
 
@@ -117,6 +118,65 @@ TEST(BuildReport, TheMeanIsOverCategoriesAndClassesAreSplit) {
     const Json j = report_json(r);
     EXPECT_EQ(j["categories"]["bowl"]["IoU50"].get<double>(), 0.0);
     EXPECT_EQ(j["symmetry_classes"]["NS"]["mean"]["IoU50"].get<double>(), 0.5);
+}
+
+// The relative metric's fast path (features and dot products) against the plain definition,
+// with symmetric_relative_distance over every pair, on noisy poses of a 2-fold and a
+// continuous-symmetric object in one category.
+TEST(GroupMetrics, RelativeAgreesWithThePlainDefinition) {
+    ObjectInfo two_fold, turning;
+    two_fold.bbox_min_mm = Vec3(-50, -30, -20);
+    two_fold.bbox_size_mm = Vec3(100, 60, 40);
+    two_fold.symmetries_discrete.push_back({axis_angle(Vec3::UnitY(), M_PI), Vec3::Zero()});
+    turning.bbox_min_mm = Vec3(-30, -60, -30);
+    turning.bbox_size_mm = Vec3(60, 120, 60);
+    turning.symmetries_continuous.push_back({Vec3(0, 1, 0), Vec3::Zero()});
+    std::map<int, SymmetryModel> symmetries = {{1, symmetry_model(two_fold)},
+                                               {2, symmetry_model(turning)}};
+    std::vector<EvalInstance> instances;
+    Rng rng(8);
+    for (int i = 0; i < 60; ++i) {
+        EvalInstance e;
+        e.obj_id = 1 + i % 2;
+        e.category = "c";
+        e.posed = true;
+        const RigidTransform gt{
+            axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), 3 * rng.uniform()),
+            Vec3(0, 0, 700)};
+        // A common offset, noise of a few degrees and centimetres, some symmetric flips.
+        const RigidTransform noise{
+            axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), 0.12 * rng.uniform()),
+            Vec3(rng.normal(), rng.normal(), rng.normal()) * 25};
+        const RigidTransform flip{axis_angle(Vec3::UnitY(), i % 3 == 0 ? M_PI : 0.7 * i),
+                                  Vec3::Zero()};
+        const RigidTransform pred = gt * (e.obj_id == 2 || i % 3 == 0 ? flip : RigidTransform{}) *
+                                    RigidTransform{axis_angle(Vec3::UnitX(), 0.3), Vec3(10, 0, 0)} *
+                                    noise;
+        e.gt = {gt.R, gt.t, Vec3(1, 1, 1)};
+        e.pred = {pred.R, pred.t, Vec3(1, 1, 1)};
+        instances.push_back(e);
+    }
+    compute_errors(&instances, symmetries, IouKind::Oriented, 1);
+    std::vector<const EvalInstance*> group;
+    for (const EvalInstance& e : instances) group.push_back(&e);
+    const GroupMetrics m = group_metrics(group, symmetries, 1);
+    const double thresholds[3][2] = {{5, 5}, {10, 5}, {10, 10}};
+    for (int r = 0; r < 3; ++r) {
+        int best = 0;
+        for (std::size_t j = 0; j < group.size(); ++j) {
+            int count = 0;
+            for (std::size_t k = 0; k < group.size(); ++k) {
+                if (k == j) continue;
+                const PoseError d = symmetric_relative_distance(
+                    symmetries.at(group[k]->obj_id), group[j]->relative, group[k]->relative);
+                count +=
+                    d.rotation_deg <= thresholds[r][0] && d.translation_mm <= 10 * thresholds[r][1];
+            }
+            best = std::max(best, count);
+        }
+        EXPECT_NEAR(m.values[7 + r], best / 59.0, 1e-12) << r;
+        EXPECT_GT(best, 0);
+    }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs the estimator benchmark (bench_nocs_fit: ov9d's NOCS pose fitting against the public
-# Python aligning.py's algorithm on the same correspondences) and writes
+# Runs the estimator and evaluator benchmarks (bench_nocs_fit: ov9d's NOCS pose fitting against
+# the public Python aligning.py's algorithm on the same correspondences; bench_eval: ov9d eval
+# on 100,000 predictions) and writes
 # tools/bench/results_estimate.md. Builds nothing: build first,
 #   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release && cmake --build build-bench -j2
 # The Python side needs Debian's numpy: apt-get install python3-numpy.
@@ -11,7 +12,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 bin=${OV9D_BENCH_BUILD:-$root/build-bench}/tools/bench
 out=$here/results_estimate.md
-[[ -x $bin/bench_nocs_fit ]] || { echo "error: $bin/bench_nocs_fit not built (see $0)" >&2; exit 1; }
+for b in bench_nocs_fit bench_eval; do
+    [[ -x $bin/$b ]] || { echo "error: $bin/$b not built (see $0)" >&2; exit 1; }
+done
 /usr/bin/python3 -c 'import numpy' 2>/dev/null ||
     { echo "error: Debian's python3-numpy is missing: apt-get install python3-numpy" >&2; exit 1; }
 
@@ -23,6 +26,8 @@ for outliers in 0.3 0.5; do
     "$bin/bench_nocs_fit" --outliers "$outliers" | tee -a "$tmp/nocs_fit.txt"
     echo >>"$tmp/nocs_fit.txt"
 done
+echo "== bench_eval --compat"
+"$bin/bench_eval" --compat | tee "$tmp/eval.txt"
 {
     echo "# Estimator benchmark results"
     echo
@@ -35,6 +40,13 @@ done
     grep -v '^BENCH ' "$tmp/nocs_fit.txt" | sed -e '/^[|#*]/!s/^\(..*\)$/- \1/'
     echo '```'
     grep '^BENCH ' "$tmp/nocs_fit.txt"
+    echo '```'
+    echo
+    echo "## bench_eval (100,000 synthetic predictions, 2 threads)"
+    echo
+    grep -v '^BENCH ' "$tmp/eval.txt" | sed -e '/^[|#*]/!s/^\(..*\)$/- \1/'
+    echo '```'
+    grep '^BENCH ' "$tmp/eval.txt"
     echo '```'
 } >"$out"
 echo "wrote $out"

@@ -28,4 +28,7 @@ void add_estimate_command(CLI::App& app, Action* action);
 // Registers `ov9d eval` (tools/ov9d/eval.cpp).
 void add_eval_command(CLI::App& app, Action* action);
 
+// Registers `ov9d vis` (tools/ov9d/vis.cpp).
+void add_vis_command(CLI::App& app, Action* action);
+
 }  // namespace ov9d::cli

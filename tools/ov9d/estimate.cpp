@@ -59,9 +59,15 @@ int estimate_command(const EstimateCommandOptions& opt) {
     if (csv.empty() && scenes_are_numeric(report.file.predictions)) csv = csv_beside(opt.out);
     if (!csv.empty()) write_bop_results_csv(csv, report.file.predictions);
 
-    const std::string source = job.method == EstimateMethod::Pca ? "pca"
-                               : job.nocs == "gt"                ? "nocs, oracle NOCS"
-                                                                 : "nocs, NOCS from " + job.nocs;
+    std::string source = job.method == EstimateMethod::Pca ? "pca"
+                         : job.nocs == "gt"                ? "nocs, oracle NOCS"
+                                                           : "nocs, NOCS from " + job.nocs;
+    if (job.noise_sigma > 0 || job.outlier_fraction > 0) {
+        char corrupted[96];
+        std::snprintf(corrupted, sizeof corrupted, " + noise σ %g, %g%% outliers", job.noise_sigma,
+                      100 * job.outlier_fraction);
+        source += corrupted;
+    }
     std::printf(
         "estimate (%s): %d instances, %d posed, %d failed, in %.1f s (fitting %.2f ms "
         "per instance)\n",

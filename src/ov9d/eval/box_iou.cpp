@@ -43,7 +43,7 @@ double box_iou(const Pose9D& a, const Pose9D& b, IouKind kind) {
     const Mat3 Rt = a.R.transpose();
     ConvexPolyhedron p = box_polyhedron(Rt * b.R, Rt * (b.t - a.t), b.size);
     const double eps = 1e-9 * std::max(a.size.maxCoeff(), b.size.maxCoeff());
-    for (int axis = 0; axis < 3 && !p.faces.empty(); ++axis) {
+    for (int axis = 0; axis < 3 && !p.empty(); ++axis) {
         const Vec3 n = Vec3::Unit(axis);
         p = clip(p, n, 0.5 * a.size[axis], eps);
         p = clip(p, -n, 0.5 * a.size[axis], eps);

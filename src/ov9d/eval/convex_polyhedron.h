@@ -1,16 +1,24 @@
 // Convex polyhedra as lists of face polygons, clipped by half-spaces: what the exact IoU of two
 // oriented boxes needs (their intersection is one box clipped by the other's six planes).
+// Fixed capacity, no allocation: a box cut by six planes has at most 12 faces of at most 12
+// vertices, and the evaluator computes millions of these.
 #pragma once
 
-#include <vector>
+#include <array>
 
 #include "ov9d/core/transform.h"
 
 namespace ov9d {
 
+struct ConvexFace {
+    int count = 0;
+    std::array<Vec3, 16> vertex;  // counter-clockwise seen from outside
+};
+
 struct ConvexPolyhedron {
-    // Each face's vertices in counter-clockwise order seen from outside.
-    std::vector<std::vector<Vec3>> faces;
+    int count = 0;
+    std::array<ConvexFace, 16> face;
+    bool empty() const { return count == 0; }
 };
 
 // The box [−size/2, size/2] in its own frame, mapped by (R, t).

@@ -34,7 +34,10 @@ EvalReport build_report(const EvalInput& input, IouKind iou_kind, int threads) {
     for (const auto& [cls, cats] : by_class) {
         std::vector<const GroupMetrics*> groups;
         for (const auto& [category, group] : cats)
-            r.classes[cls][category] = group_metrics(group, input.symmetries, threads);
+            // A category of one symmetry class is its own class group: no need to recount.
+            r.classes[cls][category] = group.size() == by_category.at(category).size()
+                                           ? r.categories.at(category)
+                                           : group_metrics(group, input.symmetries, threads);
         for (const auto& [category, m] : r.classes[cls]) groups.push_back(&m);
         r.class_means[cls] = mean_values(groups);
     }

@@ -30,19 +30,34 @@ double median(std::vector<double> v) {
     return 0.5 * (v[mid] + *std::max_element(v.begin(), v.begin() + mid));
 }
 
-// True when every symmetry of the objects keeps the origin where it is: then the translation
-// distance between relative poses is at least the difference of their norms, which prunes
-// the pairs.
-bool norm_bounds_distance(const std::vector<const EvalInstance*>& posed,
-                          const std::map<int, SymmetryModel>& symmetries) {
-    for (const EvalInstance* e : posed) {
-        const SymmetryModel& s = symmetries.at(e->obj_id);
-        if (s.continuous && s.offset.cross(s.axis).norm() > 1e-9) return false;
-        for (const RigidTransform& S : s.discrete)
-            if (S.t.norm() > 1e-9) return false;
+// What a relative pose rel = gt⁻¹ ∘ pred keeps under one symmetry model, per discrete copy
+// S ∘ rel (identity first), as the 7 numbers a pair's distance needs: its rotation as a
+// quaternion (w, x, y, z) and its translation (no continuous symmetry), or the axis seen from
+// the predicted frame and the origin's (height, radius) about the axis (continuous), padded.
+// symmetric_relative_distance is the same distance, written plainly.
+using Feature = std::array<double, 7>;
+
+Feature rel_feature(const SymmetryModel& sym, const RigidTransform& S, const RigidTransform& rel) {
+    const RigidTransform b = S * rel;
+    if (sym.continuous) {
+        const Vec3 a = b.R.transpose() * sym.axis;
+        const Vec3 d = b.t - sym.offset;
+        const double h = sym.axis.dot(d);
+        return {a.x(), a.y(), a.z(), h, (d - h * sym.axis).norm(), 0, 0};
     }
-    return true;
+    const Eigen::Quaterniond q(b.R);
+    return {q.w(), q.x(), q.y(), q.z(), b.t.x(), b.t.y(), b.t.z()};
 }
+
+// One symmetry model's candidates, structure of arrays: value[copy][field][candidate], so the
+// loop over candidates runs over contiguous numbers — in single precision, which halves the
+// memory the O(N²) loop streams (cosines near 1 keep ~1e-7: a hair off a threshold of
+// cos 2.5° ≈ 0.99905).
+struct Candidates {
+    bool continuous = false;
+    std::vector<int> instance;  // index into the posed list
+    std::vector<std::array<std::vector<float>, 7>> value;
+};
 
 void relative_precision(const std::vector<const EvalInstance*>& group,
                         const std::map<int, SymmetryModel>& symmetries,
@@ -55,29 +70,77 @@ void relative_precision(const std::vector<const EvalInstance*>& group,
     for (const EvalInstance* e : group)
         if (e->posed) posed.push_back(e);
     if (posed.size() < 2) return;
-    // Sorted by the norm of the relative translation, so a j looks only at the k whose norm is
-    // within the largest translation threshold of its own.
-    std::sort(posed.begin(), posed.end(), [](const EvalInstance* a, const EvalInstance* b) {
-        return a->relative.t.norm() < b->relative.t.norm();
-    });
-    std::vector<double> norms;
-    for (const EvalInstance* e : posed) norms.push_back(e->relative.t.norm());
-    const bool prune = norm_bounds_distance(posed, symmetries);
-    const double window_mm = 10 * kRel.back()[1];
+    // A pair (j, k) is measured under k's model: candidates grouped by model, and every
+    // instance's copy-0 feature under every model as the reference.
+    std::map<int, int> model_of_obj;
+    std::vector<const SymmetryModel*> models;
+    for (const EvalInstance* e : posed)
+        if (model_of_obj.emplace(e->obj_id, int(models.size())).second)
+            models.push_back(&symmetries.at(e->obj_id));
+    std::vector<Candidates> candidates(models.size());
+    std::vector<std::vector<Feature>> reference(models.size(), std::vector<Feature>(posed.size()));
+    for (std::size_t m = 0; m < models.size(); ++m) {
+        candidates[m].continuous = models[m]->continuous;
+        candidates[m].value.resize(models[m]->discrete.size());
+        for (std::size_t i = 0; i < posed.size(); ++i)
+            reference[m][i] = rel_feature(*models[m], models[m]->discrete[0], posed[i]->relative);
+    }
+    for (std::size_t k = 0; k < posed.size(); ++k) {
+        const int m = model_of_obj[posed[k]->obj_id];
+        Candidates& c = candidates[m];
+        c.instance.push_back(int(k));
+        for (std::size_t s = 0; s < models[m]->discrete.size(); ++s) {
+            const Feature f = rel_feature(*models[m], models[m]->discrete[s], posed[k]->relative);
+            for (int field = 0; field < 7; ++field) c.value[s][field].push_back(float(f[field]));
+        }
+    }
+    // Thresholds as cosines: of the angle (axes), of the half angle (quaternions).
+    std::array<float, 3> cos_axis, cos_half, max_mm2;
+    for (std::size_t r = 0; r < kRel.size(); ++r) {
+        const double rad = kRel[r][0] * M_PI / 180;
+        cos_axis[r] = float(std::cos(rad));
+        cos_half[r] = float(std::cos(rad / 2));
+        max_mm2[r] = float((10 * kRel[r][1]) * (10 * kRel[r][1]));
+    }
     std::vector<std::array<int, 3>> counts(posed.size(), {0, 0, 0});
     tbb::parallel_for(std::size_t(0), posed.size(), [&](std::size_t j) {
-        const SymmetryModel& sym = symmetries.at(posed[j]->obj_id);
-        std::size_t lo = 0, hi = posed.size();
-        if (prune) {
-            lo = std::lower_bound(norms.begin(), norms.end(), norms[j] - window_mm) - norms.begin();
-            hi = std::upper_bound(norms.begin(), norms.end(), norms[j] + window_mm) - norms.begin();
-        }
-        for (std::size_t k = lo; k < hi; ++k) {
-            if (k == j) continue;
-            const PoseError d =
-                symmetric_relative_distance(sym, posed[j]->relative, posed[k]->relative);
-            for (std::size_t r = 0; r < kRel.size(); ++r)
-                counts[j][r] += d.rotation_deg <= kRel[r][0] && d.translation_mm <= 10 * kRel[r][1];
+        std::vector<float> best, dist2;
+        for (std::size_t m = 0; m < models.size(); ++m) {
+            const Candidates& c = candidates[m];
+            std::array<float, 7> f;
+            for (int field = 0; field < 7; ++field) f[field] = float(reference[m][j][field]);
+            const std::size_t nk = c.instance.size();
+            best.assign(nk, -2.0f);
+            dist2.assign(nk, 0.0f);
+            // The copy closest in rotation; its translation distance.
+            for (std::size_t s = 0; s < c.value.size(); ++s) {
+                const auto& v = c.value[s];
+                for (std::size_t k = 0; k < nk; ++k) {
+                    float cosine, d2;
+                    if (c.continuous) {
+                        cosine = f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k];
+                        const float dh = f[3] - v[3][k], dr = f[4] - v[4][k];
+                        d2 = dh * dh + dr * dr;
+                    } else {
+                        cosine = std::abs(f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k] +
+                                          f[3] * v[3][k]);
+                        const float dx = f[4] - v[4][k], dy = f[5] - v[5][k], dz = f[6] - v[6][k];
+                        d2 = dx * dx + dy * dy + dz * dz;
+                    }
+                    const bool better = cosine > best[k];
+                    best[k] = better ? cosine : best[k];
+                    dist2[k] = better ? d2 : dist2[k];
+                }
+            }
+            const auto& cos_limit = c.continuous ? cos_axis : cos_half;
+            std::array<int, 3> here{0, 0, 0};
+            for (std::size_t k = 0; k < nk; ++k)
+                for (std::size_t r = 0; r < kRel.size(); ++r)
+                    here[r] += best[k] >= cos_limit[r] && dist2[k] <= max_mm2[r];
+            // j itself is among the candidates of its own model, at distance 0.
+            if (m == std::size_t(model_of_obj[posed[j]->obj_id]))
+                for (std::size_t r = 0; r < kRel.size(); ++r) here[r] -= 1;
+            for (std::size_t r = 0; r < kRel.size(); ++r) counts[j][r] += here[r];
         }
     });
     for (std::size_t r = 0; r < kRel.size(); ++r) {

@@ -28,7 +28,8 @@ struct GroupMetrics {
 // Abs: an instance passes IoU@τ when its IoU ≥ τ, n°m cm when rotation ≤ n° and translation
 // ≤ m cm; one without a pose fails all; the value is the fraction of the group's instances.
 // Rel (OV9D's Eq.): with rel_k = gt_k⁻¹ ∘ pred_k, max over j of (1/(N−1)) · #{k ≠ j : rel_k
-// within n° and m cm of rel_j}, distances modulo the symmetries of j's object.
+// within n° and m cm of rel_j}, the distance modulo the symmetries of k's object
+// (symmetric_relative_distance).
 GroupMetrics group_metrics(const std::vector<const EvalInstance*>& group,
                            const std::map<int, SymmetryModel>& symmetries, int threads = 0);
 

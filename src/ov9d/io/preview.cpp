@@ -42,14 +42,14 @@ int font_size_for(int height) {
 }
 
 void draw_labels(Rgb8Image* out, int panel_width, int band_height,
-                 const std::array<std::string, kPanels>& labels, const std::string& font_path) {
+                 const std::vector<std::string>& labels, const std::string& font_path) {
     std::error_code ec;
     if (font_path.empty() || !std::filesystem::is_regular_file(font_path, ec)) return;
     OIIO::ImageSpec spec(out->width, out->height, 3, OIIO::TypeDesc::UINT8);
     OIIO::ImageBuf buf(spec, out->pixels.data());  // draws straight into out's pixels
     const float white[3] = {1.0f, 1.0f, 1.0f};
     const int size = font_size_for(out->height - band_height);
-    for (int k = 0; k < kPanels; ++k) {
+    for (int k = 0; k < int(labels.size()); ++k) {
         const int x = k * panel_width + size / 2;
         // A font that fails to load only costs the labels; clear the error so it does not
         // surface in an unrelated OIIO message later.
@@ -107,21 +107,38 @@ Eigen::Vector3f object_colour(int g) {
     }
 }
 
-Rgb8Image make_preview(const PreviewInputs& in, const std::string& font_path) {
-    check_inputs(in);
-    const int W = in.rgb->width, H = in.rgb->height;
+Rgb8Image labelled_panels(const std::vector<Rgb8Image>& panels,
+                          const std::vector<std::string>& labels, const std::string& font_path) {
+    if (panels.empty()) throw Error("", "labelled panels: no panel");
+    const int W = panels[0].width, H = panels[0].height;
+    for (const Rgb8Image& p : panels)
+        if (p.width != W || p.height != H || p.channels != 3)
+            throw Error("", "labelled panels: the panels are not all of one size");
     const int band = font_size_for(H) * 3 / 2 + 4;
-
     Rgb8Image out;
-    out.width = kPanels * W;
+    out.width = int(panels.size()) * W;
     out.height = band + H;
     out.channels = 3;
     out.pixels.assign(size_t(out.width) * out.height * 3, 0);
     std::fill(out.pixels.begin(), out.pixels.begin() + size_t(out.width) * band * 3, kBandGrey);
+    for (size_t k = 0; k < panels.size(); ++k)
+        for (int y = 0; y < H; ++y)
+            std::copy_n(&panels[k].pixels[size_t(y) * W * 3], size_t(W) * 3,
+                        &out.pixels[(size_t(band + y) * out.width + k * W) * 3]);
+    draw_labels(&out, W, band, labels, font_path);
+    return out;
+}
+
+Rgb8Image make_preview(const PreviewInputs& in, const std::string& font_path) {
+    check_inputs(in);
+    const int W = in.rgb->width, H = in.rgb->height;
+    std::vector<Rgb8Image> panels(
+        kPanels, Rgb8Image{W, H, 3, std::vector<std::uint8_t>(size_t(W) * H * 3, 0)});
     auto put = [&](int panel, int x, int y, const Eigen::Vector3f& c) {
-        std::uint8_t* px = &out.pixels[(size_t(band + y) * out.width + panel * W + x) * 3];
+        std::uint8_t* px = &panels[panel].pixels[(size_t(y) * W + x) * 3];
         for (int k = 0; k < 3; ++k) px[k] = to_byte(c[k]);
     };
+    panels[0] = *in.rgb;
 
     // Depth range over valid pixels only: the background's 0 would flatten the object.
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
@@ -132,9 +149,6 @@ Rgb8Image make_preview(const PreviewInputs& in, const std::string& font_path) {
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const size_t p = size_t(y) * W + x;
-            std::uint8_t* rgb = &out.pixels[(size_t(band + y) * out.width + x) * 3];
-            std::copy_n(&in.rgb->pixels[3 * p], 3, rgb);
-
             const float d = (*in.depth_mm)[p];
             if (d > 0 && std::isfinite(d)) put(1, x, y, depth_ramp(1 - (d - lo) / span));
 
@@ -144,13 +158,12 @@ Rgb8Image make_preview(const PreviewInputs& in, const std::string& font_path) {
             if (in.nocs->visible[p]) put(3, x, y, in.nocs->nocs[p]);
         }
 
-    const std::array<std::string, kPanels> labels = {
+    const std::vector<std::string> labels = {
         "rgb", depth_label(lo, hi),
         "mask_visib (" + std::to_string(in.masks_visib.size()) +
             (in.masks_visib.size() == 1 ? " object)" : " objects)"),
         "nocs"};
-    draw_labels(&out, W, band, labels, font_path);
-    return out;
+    return labelled_panels(panels, labels, font_path);
 }
 
 void write_preview_png(const std::string& path, const PreviewInputs& inputs,

@@ -31,6 +31,13 @@ struct PreviewInputs {
 Rgb8Image make_preview(const PreviewInputs& inputs,
                        const std::string& font_path = kPreviewFontPath);
 
+// Equal-sized 3-channel panels side by side under a grey band with one label each (the layout
+// of make_preview, for other pictures of a frame). Throws ov9d::Error (file "") when there is
+// no panel or they differ in size.
+Rgb8Image labelled_panels(const std::vector<Rgb8Image>& panels,
+                          const std::vector<std::string>& labels,
+                          const std::string& font_path = kPreviewFontPath);
+
 // make_preview written as PNG, atomically.
 void write_preview_png(const std::string& path, const PreviewInputs& inputs,
                        const std::string& font_path = kPreviewFontPath);
