@@ -95,16 +95,8 @@ ImageExtent read_color_extent(const std::string& path, bool gray) {
     return extent(read_rgb_image(path));
 }
 
-std::string image_name(int im_id) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%06d", im_id);
-    return name;
-}
-
 std::string instance_name(int im_id, int gt_index) {
-    char name[48];
-    std::snprintf(name, sizeof name, "%06d_%06d.png", im_id, gt_index);
-    return name;
+    return bop_instance_stem(im_id, gt_index) + ".png";
 }
 
 // The first existing of `folder/stem` + each extension, else the first one (reported missing).
@@ -155,7 +147,7 @@ void check_nocs_background(const NocsPngImage& nocs,
 
 void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
                  FindingList* findings, ImageStats* stats) {
-    const std::string stem = image_name(im_id);
+    const std::string stem = bop_image_stem(im_id);
     ExpectedSize expected;
     if (dataset.camera)
         expected = {dataset.camera->width, dataset.camera->height, "camera.json says"};

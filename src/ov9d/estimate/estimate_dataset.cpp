@@ -31,12 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string image_number(int id) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%06d", id);
-    return buf;
-}
-
 // One image to estimate: where it is and its instances.
 struct ImageTask {
     std::string split, scene, scene_path;
@@ -105,7 +99,7 @@ void estimate_image(const EstimateJob& job, const std::map<int, std::string>& ca
     std::optional<NocsImage> image_nocs;
     try {
         depth = read_depth_png(
-            (fs::path(task.scene_path) / "depth" / (image_number(task.im_id) + ".png")).string());
+            (fs::path(task.scene_path) / "depth" / (bop_image_stem(task.im_id) + ".png")).string());
         if (oracle) image_nocs = read_dataset_nocs(task.scene_path, task.im_id);
     } catch (const Error& e) {
         for (Prediction& p : *out) p.fit = InstanceFit::failure(e.what());
@@ -114,7 +108,7 @@ void estimate_image(const EstimateJob& job, const std::map<int, std::string>& ca
     for (std::size_t g = 0; g < task.instances.size(); ++g) {
         Prediction& p = (*out)[g];
         try {
-            const std::string stem = image_number(task.im_id) + "_" + image_number(int(g));
+            const std::string stem = bop_instance_stem(task.im_id, int(g));
             const MaskImage mask = read_mask_png(
                 (fs::path(task.scene_path) / "mask_visib" / (stem + ".png")).string());
             std::optional<NocsImage> predicted;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ov9d/core/error.h"
+#include "ov9d/io/bop_images.h"
 #include "ov9d/io/image_file.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/npy.h"
@@ -12,12 +13,6 @@ namespace fs = std::filesystem;
 
 namespace ov9d {
 namespace {
-
-std::string image_number(int id) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%06d", id);
-    return buf;
-}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() &&
@@ -28,7 +23,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 std::string find_predicted_nocs(const std::string& pred_root, const std::string& split,
                                 const std::string& scene, int im_id, int gt_index) {
-    const std::string file = image_number(im_id) + "_" + image_number(gt_index);
+    const std::string file = bop_instance_stem(im_id, gt_index);
     std::vector<fs::path> folders;
     if (!split.empty()) folders.push_back(fs::path(pred_root) / split / scene / "nocs");
     folders.push_back(fs::path(pred_root) / scene / "nocs");
@@ -62,7 +57,7 @@ NocsImage read_predicted_nocs(const std::string& path) {
 
 NocsImage read_dataset_nocs(const std::string& scene_path, int im_id) {
     return nocs_image_from_png(
-        read_nocs_png((fs::path(scene_path) / "nocs" / (image_number(im_id) + ".png")).string()));
+        read_nocs_png((fs::path(scene_path) / "nocs" / (bop_image_stem(im_id) + ".png")).string()));
 }
 
 }  // namespace ov9d

@@ -24,19 +24,13 @@ namespace fs = std::filesystem;
 namespace ov9d {
 namespace {
 
-std::string number(int id) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%06d", id);
-    return buf;
-}
-
 std::string color_image_path(const fs::path& scene, int im_id) {
     for (const char* ext : {".png", ".jpg", ".jpeg"}) {
-        const fs::path p = scene / "rgb" / (number(im_id) + ext);
+        const fs::path p = scene / "rgb" / (bop_image_stem(im_id) + ext);
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return p.string();
     }
-    throw Error((scene / "rgb" / (number(im_id) + ".png")).string(),
+    throw Error((scene / "rgb" / (bop_image_stem(im_id) + ".png")).string(),
                 "no RGB image for image " + std::to_string(im_id));
 }
 
@@ -87,7 +81,7 @@ VisReport visualize_dataset(const VisJob& job) {
             const SceneCamera& camera = cameras.at(im);
             Rgb8Image overlay = read_rgb_image(color_image_path(dir, im));
             const DepthImage depth =
-                read_depth_png((dir / "depth" / (number(im) + ".png")).string());
+                read_depth_png((dir / "depth" / (bop_image_stem(im) + ".png")).string());
             const NocsImage gt_nocs = read_dataset_nocs(dir.string(), im);
             NocsImage pred_nocs{gt_nocs.width, gt_nocs.height, 3,
                                 std::vector<float>(gt_nocs.pixels.size(), 0.0f)};
@@ -101,7 +95,7 @@ VisReport visualize_dataset(const VisJob& job) {
                 if (posed) boxes.push_back({p->second.fit.pose, {0.2f, 0.4f, 1.0f}});
                 if (!with_pred) continue;
                 const MaskImage mask = read_mask_png(
-                    (dir / "mask_visib" / (number(im) + "_" + number(int(g)) + ".png")).string());
+                    (dir / "mask_visib" / (bop_instance_stem(im, int(g)) + ".png")).string());
                 if (!job.pred_nocs.empty()) {
                     const std::string file =
                         find_predicted_nocs(job.pred_nocs, split, scene, im, int(g));
@@ -126,7 +120,7 @@ VisReport visualize_dataset(const VisJob& job) {
                 labels.push_back(job.pred_nocs.empty() ? "NOCS of the predicted pose"
                                                        : "NOCS (prediction)");
             }
-            const std::string file = (out_dir / (number(im) + ".png")).string();
+            const std::string file = (out_dir / (bop_image_stem(im) + ".png")).string();
             write_image_file(file, labelled_panels(panels, labels), "png", "", "vis PNG");
             report.files.push_back(file);
             ++report.images;

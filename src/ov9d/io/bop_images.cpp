@@ -1,5 +1,7 @@
 #include "ov9d/io/bop_images.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -53,6 +55,16 @@ DepthImage depth_mm_to_png(const std::vector<float>& depth_mm, int width, int he
         }
     }
     return out;
+}
+
+std::string bop_image_stem(int im_id) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d", im_id);
+    return name;
+}
+
+std::string bop_instance_stem(int im_id, int gt_index) {
+    return bop_image_stem(im_id) + "_" + bop_image_stem(gt_index);
 }
 
 }  // namespace ov9d

@@ -24,6 +24,10 @@ struct Image {
 using DepthImage = Image<std::uint16_t>;
 using MaskImage = Image<std::uint8_t>;
 
+// BOP's file stems: "000012" for image 12, "000012_000003" for its instance (gt index) 3.
+std::string bop_image_stem(int im_id);
+std::string bop_instance_stem(int im_id, int gt_index);
+
 void write_depth_png(const std::string& path, const DepthImage& depth);  // atomic
 DepthImage read_depth_png(const std::string& path);                      // 1-channel 16-bit PNG
 

@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string im_name(int im_id) {
-    char name[16];
-    std::snprintf(name, sizeof name, "%06d", im_id);
-    return name;
-}
-
 void make_folder(const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -52,18 +46,18 @@ std::string DatasetLayout::scene_dir(const std::string& split, const std::string
 
 std::string DatasetLayout::image_path(const std::string& split, const std::string& scene,
                                       const char* folder, int im_id, const std::string& ext) const {
-    return (fs::path(scene_dir(split, scene)) / folder / (im_name(im_id) + ext)).string();
+    return (fs::path(scene_dir(split, scene)) / folder / (bop_image_stem(im_id) + ext)).string();
 }
 
 std::string DatasetLayout::mask_path(const std::string& split, const std::string& scene,
                                      const char* folder, int im_id, int gt_index) const {
     return (fs::path(scene_dir(split, scene)) / folder /
-            (im_name(im_id) + "_" + im_name(gt_index) + ".png"))
+            (bop_image_stem(im_id) + "_" + bop_image_stem(gt_index) + ".png"))
         .string();
 }
 
 std::string DatasetLayout::model_path(int obj_id) const {
-    return (fs::path(root) / "models" / ("obj_" + im_name(obj_id) + ".ply")).string();
+    return (fs::path(root) / "models" / ("obj_" + bop_image_stem(obj_id) + ".ply")).string();
 }
 
 std::string DatasetLayout::state_dir() const {
@@ -72,11 +66,12 @@ std::string DatasetLayout::state_dir() const {
 
 std::string DatasetLayout::frame_record_path(const std::string& split, const std::string& scene,
                                              int im_id) const {
-    return (fs::path(state_dir()) / "frames" / split / scene / (im_name(im_id) + ".json")).string();
+    return (fs::path(state_dir()) / "frames" / split / scene / (bop_image_stem(im_id) + ".json"))
+        .string();
 }
 
 std::string DatasetLayout::object_record_path(int obj_id) const {
-    return (fs::path(state_dir()) / "objects" / (im_name(obj_id) + ".json")).string();
+    return (fs::path(state_dir()) / "objects" / (bop_image_stem(obj_id) + ".json")).string();
 }
 
 Json scene_meta_instance(const ObjectInfo& info) {
