@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (count != a.data.size()) __builtin_trap();
         const ov9d::NpyArray back = ov9d::parse_npy(ov9d::npy_bytes(a.shape, a.data), "back.npy");
         if (back.shape != a.shape || back.data.size() != a.data.size() ||
-            std::memcmp(back.data.data(), a.data.data(), a.data.size() * sizeof(float)) != 0)
+            (!a.data.empty() &&
+             std::memcmp(back.data.data(), a.data.data(), a.data.size() * sizeof(float)) != 0))
             __builtin_trap();
     } catch (const ov9d::Error&) {
     }

@@ -81,13 +81,20 @@ TEST(SingleRecipe, RangesAreANumberOrLoHi) {
         parse(R"({"background": {"color_min": [0.1, 0.2, 0.3], "color_max": [0.4, 0.5, 0.6]}})");
     EXPECT_EQ(c.background.color.lo, (std::array<double, 3>{0.1, 0.2, 0.3}));
     EXPECT_EQ(c.background.color.hi, (std::array<double, 3>{0.4, 0.5, 0.6}));
-    // A ground plane's albedo has its own default, and the up vector is normalised.
+    // A ground plane's albedo has its own default; the up vector is kept as given and used
+    // normalised.
     const SingleRecipe g =
         parse(R"({"background": {"type": "ground"}, "elevation_deg": [0, 90], "up": [0, 0, 2]})");
     EXPECT_EQ(g.background.type, BackgroundType::Ground);
     EXPECT_EQ(g.background.color.lo, (std::array<double, 3>{0.2, 0.2, 0.2}));
     EXPECT_EQ(g.background.color.hi, (std::array<double, 3>{0.8, 0.8, 0.8}));
-    EXPECT_EQ(g.up, Vec3::UnitZ());
+    EXPECT_EQ(g.up, Vec3(0, 0, 2));
+    EXPECT_EQ(g.up_unit(), Vec3::UnitZ());
+    // What fuzz_recipe found: an up of [0, 1, 1] normalised at parse time did not survive
+    // to_json → parse (normalising twice moves the last bit); kept as given, it does.
+    const SingleRecipe tilted = parse(R"({"up": [0, 1, 1]})");
+    EXPECT_EQ(to_json(parse_single_recipe(to_json(tilted), "again.json")), to_json(tilted));
+    EXPECT_NEAR(tilted.up_unit().norm(), 1.0, 1e-15);
 }
 
 TEST(SingleRecipe, PresetAtAnotherSizeScalesK) {

@@ -181,7 +181,7 @@ void render_view(const EmbreeDevice& device, const SingleRecipe& recipe,
     std::optional<Mesh> ground;
     std::optional<ShapeBvh> ground_shape;
     if (recipe.background.type == BackgroundType::Ground) {
-        ground.emplace(ground_plane(info, recipe.up, view.background_color));
+        ground.emplace(ground_plane(info, recipe.up_unit(), view.background_color));
         ground_shape.emplace(device, *ground);
         setup.instances.push_back({&*ground_shape, cam_from_world, true});
     }
@@ -201,7 +201,8 @@ void render_view(const EmbreeDevice& device, const SingleRecipe& recipe,
     const Environment environment =
         view.environment_map >= 0
             ? assets.maps->environment(view.environment_map, view.environment_strength,
-                                       view.environment_rotation_rad, recipe.up, cam_from_world)
+                                       view.environment_rotation_rad, recipe.up_unit(),
+                                       cam_from_world)
             : Environment(view.sky_radiance.cast<float>());
     setup.environment = &environment;
     std::vector<Rgb> background_pixels;

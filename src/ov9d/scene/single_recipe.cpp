@@ -305,8 +305,7 @@ SingleRecipe parse_single_recipe(const Json& json, const std::string& source) {
     r.camera = parse_camera(o.child("camera"));
     const std::array<double, 3> up = o.triple("up", {0, 1, 0});
     r.up = Vec3(up[0], up[1], up[2]);
-    require(r.up.norm() > 0, o, "up", "must not be zero");
-    r.up.normalize();
+    require(r.up.norm() > 0 && r.up.allFinite(), o, "up", "must not be zero");
     r.distance = o.range("distance", r.distance);
     require_positive(r.distance, o, "distance");
     r.elevation_deg = o.range("elevation_deg", r.elevation_deg);

@@ -50,10 +50,14 @@ struct BackgroundRecipe {
 struct SingleRecipe {
     std::string source;  // the recipe file, for messages
     std::string split = "train";
-    int views = 1000;              // per object
-    int views_per_scene = 1000;    // scene folder <name>_<part> holds views [part·n, part·n + n)
-    Camera camera;                 // K and size; cam_from_world is drawn per view
-    Vec3 up = Vec3::UnitY();       // the model frame's up (OmniObject3D: +y)
+    int views = 1000;            // per object
+    int views_per_scene = 1000;  // scene folder <name>_<part> holds views [part·n, part·n + n)
+    Camera camera;               // K and size; cam_from_world is drawn per view
+    // The model frame's up (OmniObject3D: +y), as the recipe gives it (kept unnormalised so
+    // that to_json gives back the recipe's own numbers; normalising is not idempotent in
+    // floating point). Use up_unit().
+    Vec3 up = Vec3::UnitY();
+    Vec3 up_unit() const { return up.normalized(); }
     Range distance{3, 5};          // × bbox diagonal, camera to the object's centre
     Range elevation_deg{-90, 90};  // above the plane orthogonal to `up`, area-uniform
     Range roll_deg{0, 0};          // about the optical axis
@@ -63,8 +67,8 @@ struct SingleRecipe {
     int spp = 64;
     int max_depth = 4;
     double clamp_indirect = 10;  // Cycles' default "Clamp Indirect"; 0 = off (unbiased)
-    double depth_scale = 0.1;  // mm per depth PNG unit
-    std::string rgb = "jpg";   // "jpg" (quality 95) or "png"
+    double depth_scale = 0.1;    // mm per depth PNG unit
+    std::string rgb = "jpg";     // "jpg" (quality 95) or "png"
     std::uint64_t seed = 0;
 };
 

@@ -81,10 +81,11 @@ SingleView sample_single_view(const SingleRecipe& recipe, double diagonal_mm, st
     out.view = view;
 
     Rng camera_rng(seed, RngPurpose::Camera, object, std::uint64_t(view));
-    const Vec3 dir = draw_direction(camera_rng, recipe.elevation_deg, recipe.up);
+    const Vec3 dir = draw_direction(camera_rng, recipe.elevation_deg, recipe.up_unit());
     const double distance_mm = draw(camera_rng, recipe.distance) * diagonal_mm;
     const double roll_rad = draw(camera_rng, recipe.roll_deg) * kDegree;
-    const RigidTransform look = cam_from_world_look_at(distance_mm * dir, Vec3::Zero(), recipe.up);
+    const RigidTransform look =
+        cam_from_world_look_at(distance_mm * dir, Vec3::Zero(), recipe.up_unit());
     // Roll about the optical axis keeps the object's centre on it.
     const Mat3 roll = Eigen::AngleAxisd(roll_rad, Vec3::UnitZ()).toRotationMatrix();
     out.cam_from_world = RigidTransform{roll * look.R, roll * look.t};
@@ -92,7 +93,7 @@ SingleView sample_single_view(const SingleRecipe& recipe, double diagonal_mm, st
     Rng light_rng(seed, RngPurpose::Lights, object, std::uint64_t(view));
     const int lights = draw_integer(light_rng, recipe.lights.count);
     for (int i = 0; i < lights; ++i)
-        out.lights.push_back(draw_light(light_rng, recipe.lights, recipe.up, diagonal_mm));
+        out.lights.push_back(draw_light(light_rng, recipe.lights, recipe.up_unit(), diagonal_mm));
 
     Rng background_rng(seed, RngPurpose::Background, object, std::uint64_t(view));
     if (environment_maps > 0) {
