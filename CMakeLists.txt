@@ -37,16 +37,58 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-file(GLOB OV9D_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ov9d/*/*.cpp)
-add_library(ov9d_lib STATIC ${OV9D_LIB_SOURCES})
-set_target_properties(ov9d_lib PROPERTIES OUTPUT_NAME ov9d)
-target_include_directories(ov9d_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(ov9d_lib PUBLIC OV9D_VERSION="${PROJECT_VERSION}")
-# TinyGLTF first: libdraco (an assimp dependency) exports a private copy of tinygltf's symbols
-# with another ABI, and the dynamic linker binds to whichever library comes first.
-target_link_libraries(ov9d_lib PUBLIC
-  TinyGLTF::TinyGLTF Eigen3::Eigen nlohmann_json::nlohmann_json embree assimp::assimp
-  TBB::tbb OpenEXR::OpenEXR PkgConfig::OIIO Qhull::qhull_r)
+# The library, one static target per stage (docs/conventions.md, "Stages"). A stage compiles
+# against an include folder that holds only itself and the stages it declares (symbolic links
+# into src/ov9d/), so including a stage above it fails to build: "No such file".
+function(ov9d_stage name)
+  cmake_parse_arguments(STAGE "" "" "DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  set(closure ${name})
+  foreach(dep ${STAGE_DEPENDS})
+    get_property(dep_closure GLOBAL PROPERTY OV9D_STAGE_CLOSURE_${dep})
+    if(NOT dep_closure)
+      message(FATAL_ERROR "stage ${name} depends on ${dep}, which is not declared before it")
+    endif()
+    list(APPEND closure ${dep_closure})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set_property(GLOBAL PROPERTY OV9D_STAGE_CLOSURE_${name} ${closure})
+  set(view ${CMAKE_BINARY_DIR}/stage_include/${name})
+  file(REMOVE_RECURSE ${view})
+  file(MAKE_DIRECTORY ${view}/ov9d)
+  foreach(stage ${closure})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/ov9d/${stage} ${view}/ov9d/${stage} SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ov9d/${name}/*.cpp)
+  add_library(ov9d_${name} STATIC ${sources})
+  target_include_directories(ov9d_${name} PUBLIC ${view})
+  target_compile_definitions(ov9d_${name} PUBLIC OV9D_VERSION="${PROJECT_VERSION}")
+  list(TRANSFORM STAGE_DEPENDS PREPEND ov9d_ OUTPUT_VARIABLE dep_targets)
+  target_link_libraries(ov9d_${name} PUBLIC ${dep_targets} ${STAGE_PUBLIC_LIBS}
+                        PRIVATE ${STAGE_PRIVATE_LIBS})
+  set_property(GLOBAL APPEND PROPERTY OV9D_STAGES ${name})
+endfunction()
+
+# In the order of the data flow: a stage may use only those before it that it names.
+ov9d_stage(core PUBLIC_LIBS Eigen3::Eigen)
+ov9d_stage(io DEPENDS core PUBLIC_LIBS nlohmann_json::nlohmann_json PkgConfig::OIIO
+           PRIVATE_LIBS OpenEXR::OpenEXR)
+# TinyGLTF before assimp: libdraco (an assimp dependency) exports a private copy of tinygltf's
+# symbols with another ABI, and the dynamic linker binds to whichever library comes first.
+ov9d_stage(mesh DEPENDS core io PRIVATE_LIBS TinyGLTF::TinyGLTF assimp::assimp Qhull::qhull_r)
+ov9d_stage(symmetry DEPENDS core io mesh)
+ov9d_stage(scene DEPENDS core io)
+ov9d_stage(render DEPENDS core io mesh PUBLIC_LIBS embree PRIVATE_LIBS TBB::tbb)
+ov9d_stage(generate DEPENDS core io mesh symmetry scene render PRIVATE_LIBS TBB::tbb)
+ov9d_stage(check DEPENDS core io mesh PRIVATE_LIBS TBB::tbb)
+ov9d_stage(estimate DEPENDS core io PRIVATE_LIBS TBB::tbb)
+ov9d_stage(eval DEPENDS core io PRIVATE_LIBS TBB::tbb)
+
+# Everything, for the command line, the tests, the benchmarks and the fuzzers.
+get_property(OV9D_STAGES GLOBAL PROPERTY OV9D_STAGES)
+list(TRANSFORM OV9D_STAGES PREPEND ov9d_ OUTPUT_VARIABLE OV9D_STAGE_TARGETS)
+add_library(ov9d_lib INTERFACE)
+target_link_libraries(ov9d_lib INTERFACE ${OV9D_STAGE_TARGETS} TBB::tbb)
+target_include_directories(ov9d_lib INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 file(GLOB OV9D_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/ov9d/*.cpp)
 add_executable(ov9d ${OV9D_CLI_SOURCES})
@@ -59,6 +101,7 @@ if(OV9D_TESTS)
   file(GLOB OV9D_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/*.cpp)
   add_executable(ov9d_tests ${OV9D_TEST_SOURCES})
   target_link_libraries(ov9d_tests PRIVATE ov9d_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(ov9d_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(ov9d_tests PRIVATE
     OV9D_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     OV9D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -66,6 +109,7 @@ if(OV9D_TESTS)
   add_dependencies(ov9d_tests ov9d)
   include(GoogleTest)
   gtest_discover_tests(ov9d_tests DISCOVERY_TIMEOUT 60)
+  include(cmake/layering_tests.cmake)
 endif()
 
 if(OV9D_FUZZ)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ov9d/core/error.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -82,7 +82,7 @@ TEST(NocsCheck, PixelCentreBackProjectionAndUncentredModels) {
     Mat3 K;
     K << 100, 0, 4, 0, 200, 3, 0, 0, 1;
     // Pixel 3's centre is 3.5: half a pixel left of cx = 4.
-    const Vec3 p = back_project_pixel(K, 3, 3, 500);
+    const Vec3 p = back_project_pixel_centre(K, 3, 3, 500);
     EXPECT_DOUBLE_EQ(p.x(), -0.5 / 100 * 500);
     EXPECT_DOUBLE_EQ(p.y(), 0.5 / 200 * 500);
     EXPECT_DOUBLE_EQ(p.z(), 500);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "../cli/run_cli.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"

@@ -1,4 +1,4 @@
-// Back-projection of an instance's pixels: pixel centres at their depth (DESIGN.md's pixel
+// Back-projection of an instance's pixels: pixel centres at their depth (docs/conventions.md's pixel
 // convention), only where mask, depth and NOCS all are, and sizes that disagree refused.
 #include <gtest/gtest.h>
 

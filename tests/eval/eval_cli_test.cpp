@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "../cli/run_cli.h"
-#include "ov9d/estimate/nocs_source.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/nocs_source.h"
+#include "ov9d/io/predictions.h"
 #include "ov9d/eval/pose_overlay.h"
 #include "ov9d/eval/symmetry_model.h"
 #include "ov9d/io/bop_json.h"
@@ -192,7 +192,10 @@ TEST_F(EvalCli, VisDrawsTheBoxesWhereTheyProjectAndTheNocsAsItIs) {
     }
     EXPECT_GE(green_corners, 6);
     // The truth NOCS panel is the dataset's NOCS map, in 8 bits.
-    const Image<std::uint8_t> nocs8 = nocs_to_rgb8(read_dataset_nocs(scene, 2));
+    DatasetLayout layout;
+    layout.root = ds();
+    const Image<std::uint8_t> nocs8 =
+        nocs_to_rgb8(read_dataset_nocs(layout, "train", "can_001_000", 2));
     for (int y = 0; y < 72; ++y)
         for (int x = 0; x < 96; ++x)
             for (int c = 0; c < 3; ++c)

@@ -1,5 +1,5 @@
-// Helpers for the io tests: a private temporary folder and whole-file reads and writes that do
-// not go through the code under test.
+// Helpers for the io tests: whole-file reads and writes that do not go through the code under
+// test.
 #pragma once
 
 #include <stdlib.h>
@@ -12,29 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "common/temp_dir.h"
+
 namespace ov9d::io_test {
 
-// A fresh folder under the system temp dir, removed with everything in it at scope exit.
-class TempDir {
-  public:
-    TempDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "ov9d_io_XXXXXX").string();
-        if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const std::string& path() const { return path_; }
-    std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-
-  private:
-    std::string path_;
-};
+using test::TempDir;
 
 inline void put_file(const std::string& path, const std::string& bytes) {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());

@@ -1,4 +1,4 @@
-// Helpers for the mesh tests: scratch folders, small files, captured warnings, a reference
+// Helpers for the mesh tests: test meshes, captured warnings, a reference
 // diameter.
 #pragma once
 
@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "common/temp_dir.h"
 #include "ov9d/core/log.h"
 
 namespace ov9d::test {
@@ -23,39 +24,6 @@ namespace ov9d::test {
 inline std::string mesh_data(const std::string& name) {
     return std::string(OV9D_TEST_DATA) + "/meshes/" + name;
 }
-
-// A fresh folder under the system's temporary folder, removed with everything in it.
-class TempDir {
-  public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-        path_ = std::filesystem::temp_directory_path() /
-                ("ov9d_mesh_test_" + std::to_string(::getpid()) + "_" + std::to_string(now) + "_" +
-                 std::to_string(counter++));
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const std::filesystem::path& path() const { return path_; }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-    // Writes `text` to `name` (creating folders on the way) and returns the full path.
-    std::string write(const std::string& name, const std::string& text) const {
-        const std::filesystem::path p = path_ / name;
-        std::filesystem::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary) << text;
-        return p.string();
-    }
-
-  private:
-    std::filesystem::path path_;
-};
 
 // Collects log lines for its lifetime instead of printing them.
 class LogCapture {

@@ -145,12 +145,13 @@ TEST(ObjectSet, ManifestErrors) {
 TEST(ObjectSet, SymlinkOutOfTheFolderIsRejected) {
     TempDir dir, outside;
     outside.write("secret.obj", kTriangleObj);
-    std::filesystem::create_directory_symlink(outside.path(), dir.path() / "link");
+    std::filesystem::create_directory_symlink(outside.path(), std::filesystem::path(dir.path()) / "link");
     expect_manifest_error(dir, R"({"objects": [{"name": "a_1", "mesh": "link/secret.obj"}]})",
                           {"link/secret.obj", "leaves"});
     // A link that stays inside is fine.
     dir.write("real/c.obj", kTriangleObj);
-    std::filesystem::create_directory_symlink(dir.path() / "real", dir.path() / "alias");
+    std::filesystem::create_directory_symlink(std::filesystem::path(dir.path()) / "real",
+                                             std::filesystem::path(dir.path()) / "alias");
     const ObjectSet set = read_object_set_manifest(
         dir.write("objectset.json", R"({"objects": [{"name": "c_1", "mesh": "alias/c.obj"}]})"));
     EXPECT_EQ(set.objects.size(), 1u);

@@ -12,7 +12,7 @@
 
 #include "bench_timing.h"
 #include "ov9d/core/rng.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 #include "ov9d/eval/evaluate.h"
 #include "ov9d/io/bop_scene.h"
 

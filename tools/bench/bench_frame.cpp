@@ -23,6 +23,7 @@
 #include "cycles_frame_scene.h"
 #include "cycles_runner.h"
 #include "equal_quality.h"
+#include "ov9d/generate/dataset_session.h"
 #include "ov9d/io/dataset_writer.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"

@@ -8,13 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "ov9d/core/stopwatch.h"
+
 namespace ov9d::bench {
 
-using Clock = std::chrono::steady_clock;
-
-inline double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
+using ov9d::seconds_since;
 
 // Per-run wall times of one measurement.
 struct RunTimes {

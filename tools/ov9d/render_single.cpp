@@ -8,7 +8,7 @@
 #include "commands.h"
 #include "ov9d/core/error.h"
 #include "ov9d/core/progress.h"
-#include "ov9d/render/single_dataset.h"
+#include "ov9d/generate/single_dataset.h"
 
 namespace ov9d::cli {
 namespace {

@@ -12,6 +12,7 @@
 #include "ov9d/check/dataset_check.h"
 #include "ov9d/check/finding.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset_layout.h"
 
 namespace ov9d::check_detail {
 
@@ -47,8 +48,10 @@ using GtEntries = std::vector<std::optional<SceneGtInstance>>;
 using GtInfoEntries = std::vector<std::optional<SceneGtInfo>>;
 
 struct SceneData {
+    DatasetLayout layout;      // the dataset's
+    std::string split, name;   // split "" when the scene sits at the root
     std::string key;           // "<split>/<scene>" or "<scene>"
-    std::string path;          // root joined with key
+    std::string path;          // the scene's folder
     std::string color_folder;  // "rgb", "gray", or "" when the scene has neither
     bool has_depth = false, has_mask = false, has_mask_visib = false, has_nocs = false;
 
@@ -66,6 +69,7 @@ struct SceneData {
 
 struct DatasetData {
     std::string root;
+    DatasetLayout layout;
     std::optional<CameraJson> camera;  // camera.json, when present and valid
     bool has_models_info = false;
     ModelsInfo models_info;  // the entries that parsed

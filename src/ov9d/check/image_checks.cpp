@@ -95,19 +95,16 @@ ImageExtent read_color_extent(const std::string& path, bool gray) {
     return extent(read_rgb_image(path));
 }
 
-std::string instance_name(int im_id, int gt_index) {
-    return bop_instance_stem(im_id, gt_index) + ".png";
-}
-
-// The first existing of `folder/stem` + each extension, else the first one (reported missing).
-std::string find_with_extension(const SceneData& scene, const std::string& folder,
-                                const std::string& stem,
+// The first existing image of `folder` with each extension, else the first (reported missing).
+std::string find_with_extension(const SceneData& scene, const std::string& folder, int im_id,
                                 std::initializer_list<const char*> extensions) {
     for (const char* ext : extensions) {
-        const std::string path = scene.file(folder + "/" + stem + ext);
+        const std::string path =
+            scene.layout.image_path(scene.split, scene.name, folder.c_str(), im_id, ext);
         if (is_file(path)) return path;
     }
-    return scene.file(folder + "/" + stem + *extensions.begin());
+    return scene.layout.image_path(scene.split, scene.name, folder.c_str(), im_id,
+                                   *extensions.begin());
 }
 
 std::string nocs_message(const NocsComparison& c) {
@@ -147,7 +144,6 @@ void check_nocs_background(const NocsPngImage& nocs,
 
 void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
                  FindingList* findings, ImageStats* stats) {
-    const std::string stem = bop_image_stem(im_id);
     ExpectedSize expected;
     if (dataset.camera)
         expected = {dataset.camera->width, dataset.camera->height, "camera.json says"};
@@ -155,7 +151,7 @@ void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
     std::optional<DepthImage> depth;
     std::string depth_path;
     if (scene.has_depth) {
-        depth_path = find_with_extension(scene, "depth", stem, {".png", ".tif"});
+        depth_path = find_with_extension(scene, "depth", im_id, {".png", ".tif"});
         depth = load(depth_path, im_id, -1, &expected, findings, [](const std::string& p) {
             if (fs::path(p).extension() == ".tif")
                 return read_image_file<std::uint16_t>(p, "tiff", 1, "depth TIFF");
@@ -175,12 +171,12 @@ void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
     if (!scene.color_folder.empty()) {
         const bool gray = scene.color_folder == "gray";
         const std::string path =
-            find_with_extension(scene, scene.color_folder, stem, {".png", ".jpg", ".jpeg", ".tif"});
+            find_with_extension(scene, scene.color_folder, im_id, {".png", ".jpg", ".jpeg", ".tif"});
         load(path, im_id, -1, &expected, findings,
              [gray](const std::string& p) { return read_color_extent(p, gray); });
     }
     std::optional<NocsPngImage> nocs;
-    const std::string nocs_path = scene.file("nocs/" + stem + ".png");
+    const std::string nocs_path = scene.layout.nocs_path(scene.split, scene.name, im_id);
     if (scene.has_nocs) nocs = load(nocs_path, im_id, -1, &expected, findings, read_nocs_png);
 
     const auto gt_entry = scene.gt.find(im_id);
@@ -200,8 +196,9 @@ void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
     bool every_visib = scene.has_mask_visib;
     for (int g = 0; g < n; ++g) {
         InstanceImages images;
-        images.mask_path = scene.file("mask/" + instance_name(im_id, g));
-        images.mask_visib_path = scene.file("mask_visib/" + instance_name(im_id, g));
+        images.mask_path = scene.layout.mask_path(scene.split, scene.name, "mask", im_id, g);
+        images.mask_visib_path =
+            scene.layout.mask_path(scene.split, scene.name, "mask_visib", im_id, g);
         images.depth_path = depth_path;
         if (scene.has_mask)
             masks[g] = load(images.mask_path, im_id, g, &expected, findings, read_mask_png);

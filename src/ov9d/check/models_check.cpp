@@ -21,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string model_path(const std::string& root, int obj_id) {
-    char name[32];
-    std::snprintf(name, sizeof name, "obj_%06d.ply", obj_id);
-    return (fs::path(root) / "models" / name).string();
-}
-
 std::string mm(double x) {
     char s[32];
     std::snprintf(s, sizeof s, "%.4f", x);
@@ -82,7 +76,7 @@ void check_models(const DatasetData& dataset, const std::map<int, std::string>& 
     if (dataset.options.on_phase) dataset.options.on_phase("models", obj_ids.size());
     tbb::parallel_for(size_t(0), obj_ids.size(), [&](size_t i) {
         const int obj_id = obj_ids[i];
-        const std::string path = model_path(dataset.root, obj_id);
+        const std::string path = dataset.layout.model_path(obj_id);
         FindingList& out = per_model[i];
         std::error_code ec;
         const auto use = used.find(obj_id);

@@ -10,12 +10,6 @@ Vec3 nocs_of_model_point(const Vec3& p_model, const ObjectInfo& model) {
     return (p_model - centre) / model.diagonal_mm() + Vec3::Constant(0.5);
 }
 
-Vec3 back_project_pixel(const Mat3& K, int u, int v, double z_mm) {
-    // Pixel (u, v) covers [u, u+1) × [v, v+1): its ray goes through the centre.
-    const double px = u + 0.5, py = v + 0.5;
-    return {(px - K(0, 2)) / K(0, 0) * z_mm, (py - K(1, 2)) / K(1, 1) * z_mm, z_mm};
-}
-
 double nocs_tolerance(const Vec3& p_cam, double depth_scale, const ObjectInfo& model) {
     const double diag = model.diagonal_mm();
     const double depth_step_mm = 0.5 * depth_scale * p_cam.norm() / p_cam.z();
@@ -31,7 +25,7 @@ NocsComparison compare_nocs_with_depth(const NocsPngImage& nocs, const DepthImag
     for (int y = 0; y < depth.height; ++y)
         for (int x = 0; x < depth.width; ++x) {
             if (!mask_visib.at(x, y) || depth.at(x, y) == 0) continue;
-            const Vec3 p_cam = back_project_pixel(K, x, y, depth.at(x, y) * depth_scale);
+            const Vec3 p_cam = back_project_pixel_centre(K, x, y, depth.at(x, y) * depth_scale);
             const Vec3 want = nocs_of_model_point(model_from_cam * p_cam, model);
             const Vec3 got(nocs.at(x, y, 0), nocs.at(x, y, 1), nocs.at(x, y, 2));
             const double error = (got / 65535.0 - want).norm();

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "ov9d/core/camera.h"
 #include "ov9d/core/object_info.h"
 #include "ov9d/core/transform.h"
 #include "ov9d/io/bop_images.h"
@@ -14,9 +15,6 @@ namespace ov9d {
 // NOCS of a model-frame point: (p − bbox centre) / ‖size‖ + 0.5. For ov9d's models the bbox
 // centre is the origin; other datasets' models need not be centred.
 Vec3 nocs_of_model_point(const Vec3& p_model, const ObjectInfo& model);
-
-// The camera-frame point behind pixel (u, v) at depth z (mm, along the optical axis).
-Vec3 back_project_pixel(const Mat3& K, int u, int v, double z_mm);
 
 // How far a stored NOCS may be from the back-projected one (Euclidean, NOCS units): 1/1000 of
 // the diagonal, plus half a depth step (depth_scale / 2 mm along z, |p| / z times that along the

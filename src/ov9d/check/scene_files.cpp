@@ -212,8 +212,9 @@ DatasetData read_dataset_files(const std::string& root, const CheckOptions& opti
                                FindingList* findings) {
     DatasetData data;
     data.root = root;
+    data.layout.root = root;
     data.options = options;
-    const std::string camera_path = (fs::path(root) / "camera.json").string();
+    const std::string camera_path = data.layout.camera_json();
     if (is_file(camera_path)) {
         try {
             data.camera = read_camera_json(camera_path);
@@ -225,7 +226,7 @@ DatasetData read_dataset_files(const std::string& root, const CheckOptions& opti
                        "absent: image sizes are checked against each other only");
     }
 
-    data.models_info_path = (fs::path(root) / "models" / "models_info.json").string();
+    data.models_info_path = data.layout.models_info_json();
     if (!is_file(data.models_info_path)) {
         findings->warning("files", data.models_info_path, -1, -1,
                           "missing: NOCS maps and models are not checked");
@@ -254,8 +255,11 @@ DatasetData read_dataset_files(const std::string& root, const CheckOptions& opti
 SceneData read_scene(const std::string& root, const std::string& split, const std::string& name,
                      const DatasetData& dataset, FindingList* findings) {
     SceneData scene;
+    scene.layout = dataset.layout;
+    scene.split = split;
+    scene.name = name;
     scene.key = split.empty() ? name : split + "/" + name;
-    scene.path = (fs::path(root) / scene.key).string();
+    scene.path = scene.layout.scene_dir(split, name);
     if (is_folder(scene.file("rgb"))) {
         scene.color_folder = "rgb";
     } else if (is_folder(scene.file("gray"))) {

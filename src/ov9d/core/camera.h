@@ -27,6 +27,12 @@ struct Camera {
     }
 };
 
+// The camera-frame point at depth z_mm (along the optical axis) behind the centre of pixel
+// (u, v), for intrinsics K: the back-projection every reader of depth images shares.
+inline Vec3 back_project_pixel_centre(const Mat3& K, int u, int v, double z_mm) {
+    return {(u + 0.5 - K(0, 2)) / K(0, 0) * z_mm, (v + 0.5 - K(1, 2)) / K(1, 1) * z_mm, z_mm};
+}
+
 // YCB-V's intrinsics (BOP), the default of OO3D-9D's renders: 640×480.
 Camera ycbv_camera();
 

@@ -12,11 +12,12 @@
 #include "ov9d/core/rng.h"
 #include "ov9d/estimate/nocs_corruption.h"
 #include "ov9d/estimate/nocs_fit.h"
-#include "ov9d/estimate/nocs_source.h"
+#include "ov9d/io/nocs_source.h"
 #include "ov9d/estimate/observation.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
+#include "ov9d/io/dataset_layout.h"
 #include "ov9d/io/objects_json.h"
 
 namespace fs = std::filesystem;
@@ -33,27 +34,26 @@ using Clock = std::chrono::steady_clock;
 
 // One image to estimate: where it is and its instances.
 struct ImageTask {
-    std::string split, scene, scene_path;
+    std::string split, scene;
     int im_id = 0;
     SceneCamera camera;
     std::vector<SceneGtInstance> instances;
 };
 
-std::vector<ImageTask> list_images(const std::string& root) {
-    const auto scenes = list_scene_dirs(root);
-    if (scenes.empty()) throw Error(root, "no scene folders (with scene_gt.json) found");
+std::vector<ImageTask> list_images(const DatasetLayout& layout) {
+    const auto scenes = list_scene_dirs(layout.root);
+    if (scenes.empty()) throw Error(layout.root, "no scene folders (with scene_gt.json) found");
     std::vector<ImageTask> tasks;
     for (const auto& [split, scene] : scenes) {
-        const fs::path dir =
-            split.empty() ? fs::path(root) / scene : fs::path(root) / split / scene;
-        const SceneGt gt = read_scene_gt((dir / "scene_gt.json").string());
-        const SceneCameras cameras = read_scene_camera((dir / "scene_camera.json").string());
+        const SceneGt gt = read_scene_gt(layout.scene_file(split, scene, "scene_gt.json"));
+        const std::string camera_path = layout.scene_file(split, scene, "scene_camera.json");
+        const SceneCameras cameras = read_scene_camera(camera_path);
         for (const auto& [im_id, instances] : gt) {
             auto cam = cameras.find(im_id);
             if (cam == cameras.end())
-                throw Error((dir / "scene_camera.json").string(),
+                throw Error(camera_path,
                             "no entry for image " + std::to_string(im_id) + " of scene_gt.json");
-            tasks.push_back({split, scene, dir.string(), im_id, cam->second, instances});
+            tasks.push_back({split, scene, im_id, cam->second, instances});
         }
     }
     return tasks;
@@ -79,8 +79,9 @@ std::string observation_problem(const InstanceObservation& obs, bool with_nocs) 
     return "";
 }
 
-void estimate_image(const EstimateJob& job, const std::map<int, std::string>& categories,
-                    const ImageTask& task, std::vector<Prediction>* out) {
+void estimate_image(const EstimateJob& job, const DatasetLayout& layout,
+                    const std::map<int, std::string>& categories, const ImageTask& task,
+                    std::vector<Prediction>* out) {
     const bool with_nocs = job.method == EstimateMethod::Nocs;
     const bool oracle = with_nocs && job.nocs == "gt";
     out->resize(task.instances.size());
@@ -98,9 +99,8 @@ void estimate_image(const EstimateJob& job, const std::map<int, std::string>& ca
     std::optional<DepthImage> depth;
     std::optional<NocsImage> image_nocs;
     try {
-        depth = read_depth_png(
-            (fs::path(task.scene_path) / "depth" / (bop_image_stem(task.im_id) + ".png")).string());
-        if (oracle) image_nocs = read_dataset_nocs(task.scene_path, task.im_id);
+        depth = read_depth_png(layout.depth_path(task.split, task.scene, task.im_id));
+        if (oracle) image_nocs = read_dataset_nocs(layout, task.split, task.scene, task.im_id);
     } catch (const Error& e) {
         for (Prediction& p : *out) p.fit = InstanceFit::failure(e.what());
         return;
@@ -110,7 +110,7 @@ void estimate_image(const EstimateJob& job, const std::map<int, std::string>& ca
         try {
             const std::string stem = bop_instance_stem(task.im_id, int(g));
             const MaskImage mask = read_mask_png(
-                (fs::path(task.scene_path) / "mask_visib" / (stem + ".png")).string());
+                layout.mask_path(task.split, task.scene, "mask_visib", task.im_id, int(g)));
             std::optional<NocsImage> predicted;
             const NocsImage* nocs = nullptr;
             if (oracle) {
@@ -176,8 +176,10 @@ EstimateReport estimate_dataset(const EstimateJob& job) {
         if (!fs::is_directory(job.nocs, ec))
             throw Error(job.nocs, "the NOCS predictions folder does not exist");
     }
+    DatasetLayout layout;
+    layout.root = job.dataset;
     const std::map<int, std::string> categories = read_object_categories(job.dataset);
-    const std::vector<ImageTask> tasks = list_images(job.dataset);
+    const std::vector<ImageTask> tasks = list_images(layout);
     if (job.on_start) job.on_start(tasks.size());
 
     std::optional<tbb::global_control> threads;
@@ -185,7 +187,7 @@ EstimateReport estimate_dataset(const EstimateJob& job) {
         threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(job.threads));
     std::vector<std::vector<Prediction>> per_image(tasks.size());
     tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) {
-        estimate_image(job, categories, tasks[i], &per_image[i]);
+        estimate_image(job, layout, categories, tasks[i], &per_image[i]);
         if (job.on_image) job.on_image();
     });
 

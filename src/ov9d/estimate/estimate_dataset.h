@@ -9,7 +9,7 @@
 #include <string>
 
 #include "ov9d/estimate/pca_fit.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 #include "ov9d/estimate/ransac_similarity.h"
 
 namespace ov9d {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ov9d/core/transform.h"
-#include "ov9d/estimate/instance_fit.h"
+#include "ov9d/io/instance_fit.h"
 #include "ov9d/estimate/ransac_similarity.h"
 
 namespace ov9d {

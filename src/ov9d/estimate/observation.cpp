@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "ov9d/core/camera.h"
 #include "ov9d/core/error.h"
 
 namespace ov9d {
@@ -23,7 +24,6 @@ InstanceObservation observe_instance(const DepthImage& depth, double depth_scale
         throw Error("", "the NOCS map is " + size_text(nocs->width, nocs->height) + " with " +
                             std::to_string(nocs->channels) + " channels, the depth image " +
                             size_text(depth.width, depth.height) + " (3 channels needed)");
-    const double fx = K(0, 0), fy = K(1, 1), cx = K(0, 2), cy = K(1, 2);
     InstanceObservation obs;
     for (int v = 0; v < depth.height; ++v) {
         for (int u = 0; u < depth.width; ++u) {
@@ -46,22 +46,11 @@ InstanceObservation observe_instance(const DepthImage& depth, double depth_scale
                 n = Vec3(x, y, z);
             }
             const double z_mm = d * depth_scale;
-            obs.points_cam_mm.emplace_back((u + 0.5 - cx) / fx * z_mm, (v + 0.5 - cy) / fy * z_mm,
-                                           z_mm);
+            obs.points_cam_mm.push_back(back_project_pixel_centre(K, u, v, z_mm));
             if (nocs) obs.nocs01.push_back(n);
         }
     }
     return obs;
-}
-
-NocsImage nocs_image_from_png(const Image<std::uint16_t>& png) {
-    NocsImage image;
-    image.width = png.width;
-    image.height = png.height;
-    image.channels = png.channels;
-    image.pixels.resize(png.pixels.size());
-    for (std::size_t i = 0; i < png.pixels.size(); ++i) image.pixels[i] = png.pixels[i] / 65535.0f;
-    return image;
 }
 
 }  // namespace ov9d

@@ -6,12 +6,9 @@
 
 #include "ov9d/core/transform.h"
 #include "ov9d/io/bop_images.h"
+#include "ov9d/io/nocs_image.h"
 
 namespace ov9d {
-
-// A NOCS map as estimators read it: full-frame, 3 floats per pixel (xyz in [0, 1]), (0, 0, 0)
-// where the map says "no object" (the PNG convention). Predictions may hold NaN.
-using NocsImage = Image<float>;
 
 struct InstanceObservation {
     std::vector<Vec3> points_cam_mm;  // pixel centres (u + 0.5, v + 0.5) at their depth
@@ -26,8 +23,5 @@ struct InstanceObservation {
 // With a NOCS map, only pixels with depth and a finite, non-zero NOCS become points.
 InstanceObservation observe_instance(const DepthImage& depth, double depth_scale, const Mat3& K,
                                      const MaskImage& mask_visib, const NocsImage* nocs);
-
-// A 16-bit NOCS PNG's values as floats (value / 65535; 0 stays "none").
-NocsImage nocs_image_from_png(const Image<std::uint16_t>& png);
 
 }  // namespace ov9d

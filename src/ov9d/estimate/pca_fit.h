@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ov9d/core/transform.h"
-#include "ov9d/estimate/instance_fit.h"
+#include "ov9d/io/instance_fit.h"
 
 namespace ov9d {
 

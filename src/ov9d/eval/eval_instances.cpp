@@ -1,8 +1,6 @@
 #include "ov9d/eval/eval_instances.h"
 
-#include <filesystem>
 #include <optional>
-#include <tuple>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -11,9 +9,8 @@
 #include "ov9d/eval/symmetric_iou.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
+#include "ov9d/io/dataset_layout.h"
 #include "ov9d/io/objects_json.h"
-
-namespace fs = std::filesystem;
 
 namespace ov9d {
 
@@ -37,26 +34,19 @@ void compute_errors(std::vector<EvalInstance>* instances,
 
 EvalInput match_predictions(const std::string& dataset, const PredictionsFile& predictions,
                             IouKind iou_kind, int threads) {
-    const std::string info_path = (fs::path(dataset) / "models" / "models_info.json").string();
+    DatasetLayout layout;
+    layout.root = dataset;
+    const std::string info_path = layout.models_info_json();
     const ModelsInfo models = read_models_info(info_path);
     const std::map<int, std::string> categories = read_object_categories(dataset);
     const auto scenes = list_scene_dirs(dataset);
     if (scenes.empty()) throw Error(dataset, "no scene folders (with scene_gt.json) found");
-
-    using Key = std::tuple<std::string, std::string, int, int>;
-    std::map<Key, const Prediction*> by_key;
-    for (const Prediction& p : predictions.predictions)
-        if (!by_key.emplace(Key{p.split, p.scene, p.im_id, p.gt_index}, &p).second)
-            throw Error("", "two predictions for " + (p.split.empty() ? "" : p.split + "/") +
-                                p.scene + " im " + std::to_string(p.im_id) + " gt " +
-                                std::to_string(p.gt_index));
+    const PredictionIndex index(predictions.predictions, scenes, predictions.source);
 
     EvalInput input;
     std::size_t matched = 0;
     for (const auto& [split, scene] : scenes) {
-        const fs::path dir =
-            split.empty() ? fs::path(dataset) / scene : fs::path(dataset) / split / scene;
-        const std::string gt_path = (dir / "scene_gt.json").string();
+        const std::string gt_path = layout.scene_file(split, scene, "scene_gt.json");
         for (const auto& [im_id, gts] : read_scene_gt(gt_path)) {
             for (std::size_t g = 0; g < gts.size(); ++g) {
                 const int obj_id = gts[g].obj_id;
@@ -76,17 +66,15 @@ EvalInput match_predictions(const std::string& dataset, const PredictionsFile& p
                 e.category = c != categories.end() ? c->second : "obj_" + std::to_string(obj_id);
                 e.symmetry_class = input.symmetries[obj_id].symmetry_class;
                 e.gt = box_pose(model->second, gts[g].cam_from_model);
-                auto p = by_key.find(Key{split, scene, im_id, int(g)});
-                if (p == by_key.end()) {
-                    e.status = "no prediction";
-                } else {
+                if (const Prediction* pred = index.find(split, scene, im_id, int(g))) {
                     ++matched;
-                    const Prediction& pred = *p->second;
-                    if (pred.obj_id != obj_id) ++input.obj_id_mismatches;
-                    e.status = pred.fit.status;
-                    e.posed = pred.fit.ok;
-                    e.pred = pred.fit.pose;
-                    e.score = pred.fit.score;
+                    if (pred->obj_id != obj_id) ++input.obj_id_mismatches;
+                    e.status = pred->fit.status;
+                    e.posed = pred->fit.ok;
+                    e.pred = pred->fit.pose;
+                    e.score = pred->fit.score;
+                } else {
+                    e.status = "no prediction";
                 }
                 input.instances.push_back(std::move(e));
             }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 #include "ov9d/eval/box_iou.h"
 #include "ov9d/eval/symmetry_model.h"
 

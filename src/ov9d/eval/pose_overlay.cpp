@@ -6,6 +6,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "ov9d/core/camera.h"
+#include "ov9d/core/error.h"
 #include "ov9d/eval/box_iou.h"
 
 namespace ov9d {
@@ -61,15 +63,17 @@ Rgb8Image nocs_to_rgb8(const NocsImage& nocs) {
 
 void add_pose_nocs(const DepthImage& depth, double depth_scale, const Mat3& K,
                    const MaskImage& mask, const Pose9D& pose, NocsImage* out) {
-    const InstanceObservation obs = observe_instance(depth, depth_scale, K, mask, nullptr);
+    if (mask.width != depth.width || mask.height != depth.height || out->width != depth.width ||
+        out->height != depth.height || out->channels != 3)
+        throw Error("", "the mask, the depth image and the NOCS picture differ in size");
     const double diag = pose.size.norm();
     if (!(diag > 0)) return;
     const Mat3 Rt = pose.R.transpose();
-    std::size_t k = 0;
     for (int v = 0; v < depth.height; ++v)
         for (int u = 0; u < depth.width; ++u) {
             if (!mask.at(u, v) || depth.at(u, v) == 0) continue;
-            const Vec3 n = (Rt * (obs.points_cam_mm[k++] - pose.t)) / diag + Vec3::Constant(0.5);
+            const Vec3 p_cam = back_project_pixel_centre(K, u, v, depth.at(u, v) * depth_scale);
+            const Vec3 n = (Rt * (p_cam - pose.t)) / diag + Vec3::Constant(0.5);
             for (int c = 0; c < 3; ++c)
                 out->at(u, v, c) = float(std::clamp(n[c], 1e-6, 1.0));  // never "none"
         }

@@ -5,7 +5,8 @@
 #include <vector>
 
 #include "ov9d/core/pose9d.h"
-#include "ov9d/estimate/observation.h"
+#include "ov9d/io/bop_images.h"
+#include "ov9d/io/nocs_image.h"
 #include "ov9d/io/rgb_image.h"
 
 namespace ov9d {
@@ -15,7 +16,7 @@ struct OverlayBox {
     float color[3];  // the box's edges; its axes are drawn red, green, blue (x, y, z)
 };
 
-// Projects each box's 12 edges and 3 half-axes through K (DESIGN.md's pixel convention) and
+// Projects each box's 12 edges and 3 half-axes through K (docs/conventions.md's pixel convention) and
 // draws them, 2 pixels wide; edges with an end behind the camera are left out.
 void draw_boxes(Rgb8Image* image, const Mat3& K, const std::vector<OverlayBox>& boxes);
 

@@ -88,6 +88,12 @@ void write_file_atomic(const std::string& path, std::string_view bytes) {
     commit_temp_file(temp, path);
 }
 
+void make_folders(const std::string& path) {
+    std::error_code ec;
+    std::filesystem::create_directories(path, ec);
+    if (ec) throw Error(path, "cannot create the folder: " + ec.message());
+}
+
 std::string read_file(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw Error(path, "cannot read: " + errno_text(errno));

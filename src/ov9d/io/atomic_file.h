@@ -20,6 +20,9 @@ void commit_temp_file(const std::string& temp_path, const std::string& path);
 // Removes a temporary after a failed write; never throws.
 void discard_temp_file(const std::string& temp_path) noexcept;
 
+// Creates `path` and its missing parents (no-op when it exists); throws ov9d::Error naming it.
+void make_folders(const std::string& path);
+
 // Reads a whole file; throws ov9d::Error if it cannot.
 std::string read_file(const std::string& path);
 

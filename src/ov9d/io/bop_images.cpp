@@ -57,6 +57,30 @@ DepthImage depth_mm_to_png(const std::vector<float>& depth_mm, int width, int he
     return out;
 }
 
+namespace {
+
+bool fits_16_bits(double depth_mm, double depth_scale) {
+    return std::nearbyint(depth_mm / depth_scale) <= 65535.0;
+}
+
+}  // namespace
+
+double depth_scale_to_fit(const std::vector<float>& depth_mm, double preferred) {
+    if (!(preferred > 0) || !std::isfinite(preferred))
+        throw Error("", "depth_scale must be a positive number");
+    double farthest = 0;
+    for (float z : depth_mm)
+        if (std::isfinite(z) && z > farthest) farthest = z;
+    if (fits_16_bits(farthest, preferred)) return preferred;
+    // 1, 2, 5 × 10^k, each the double nearest its decimal value (0.1 is the literal 0.1).
+    for (int k = -3; k <= 30; ++k)
+        for (double m : {1.0, 2.0, 5.0}) {
+            const double scale = k < 0 ? m / std::pow(10.0, -k) : m * std::pow(10.0, k);
+            if (scale > preferred && fits_16_bits(farthest, scale)) return scale;
+        }
+    throw Error("", "a depth of " + std::to_string(farthest) + " mm fits no depth_scale");
+}
+
 std::string bop_image_stem(int im_id) {
     char name[16];
     std::snprintf(name, sizeof name, "%06d", im_id);

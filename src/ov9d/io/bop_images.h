@@ -40,4 +40,10 @@ MaskImage read_mask_png(const std::string& path);  // 1-channel 8-bit; nonzero c
 DepthImage depth_mm_to_png(const std::vector<float>& depth_mm, int width, int height,
                            double depth_scale);
 
+// The depth_scale of one image (docs/conventions.md, "Depth"): `preferred` when the farthest
+// depth fits the 16-bit PNG at it, else the first of 0.1, 0.2, 0.5, 1, 2, 5, 10, … above
+// `preferred` that holds it, so depth never clamps. Depths that are no surface (0, infinite,
+// NaN) do not count.
+double depth_scale_to_fit(const std::vector<float>& depth_mm, double preferred);
+
 }  // namespace ov9d

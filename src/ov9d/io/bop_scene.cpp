@@ -4,6 +4,7 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/json_fields.h"
+#include "ov9d/io/json_reader.h"
 
 namespace ov9d {
 
@@ -13,28 +14,6 @@ namespace {
 // to ask; a mirror, a scale or garbage is well outside this.
 constexpr double kRotationTolerance = 1e-3;
 
-Mat3 row_major_3x3(const std::vector<double>& v) {
-    Mat3 m;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) m(r, c) = v[size_t(3 * r + c)];
-    return m;
-}
-
-Vec3 vec3(const std::vector<double>& v) {
-    return {v[0], v[1], v[2]};
-}
-
-Json floats(const Mat3& m) {
-    Json out = Json::array();
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) out.push_back(m(r, c));
-    return out;
-}
-
-Json floats(const Vec3& v) {
-    return Json::array({v.x(), v.y(), v.z()});
-}
-
 // Symmetries only: whole numbers as integers, as BOP's models_info files write them.
 Json symmetry_number(double x) {
     if (std::isfinite(x) && x == std::trunc(x) && std::abs(x) < 9007199254740992.0)
@@ -42,29 +21,29 @@ Json symmetry_number(double x) {
     return Json(x);
 }
 
-Mat3 rotation(const JsonFields& f, const char* key) {
-    const Mat3 R = row_major_3x3(f.numbers(key, 9));
-    if (!is_rotation(R, kRotationTolerance)) f.fail(std::string(key) + " is not a rotation matrix");
-    return R;
-}
-
-double positive(const JsonFields& f, const char* key) {
+double positive(JsonReader& f, const char* key) {
     const double x = f.number(key);
-    if (!(x > 0)) f.fail(std::string(key) + " is " + python_float_repr(x) + ", expected > 0");
+    if (!(x > 0)) f.fail(key, "is " + python_float_repr(x) + ", expected > 0");
     return x;
 }
 
-double non_negative(const JsonFields& f, const char* key) {
+double non_negative(JsonReader& f, const char* key) {
     const double x = f.number(key);
-    if (x < 0) f.fail(std::string(key) + " is " + python_float_repr(x) + ", expected >= 0");
+    if (x < 0) f.fail(key, "is " + python_float_repr(x) + ", expected >= 0");
     return x;
 }
 
-int non_negative_integer(const JsonFields& f, const char* key) {
+int non_negative_integer(JsonReader& f, const char* key) {
     const int i = f.integer(key);
-    if (i < 0)
-        f.fail(std::string(key) + " is " + std::to_string(i) + ", expected a non-negative integer");
+    if (i < 0) f.fail(key, "is " + std::to_string(i) + ", expected a non-negative integer");
     return i;
+}
+
+// BOP files may carry keys of other tools: kept, to be written back.
+JsonReader bop_entry(const Json& json, const std::string& source, const std::string& context) {
+    JsonReader f(json, source, UnknownKeys::Keep, context);
+    f.expect_object();
+    return f;
 }
 
 const Json& array_of_entries(const Json& value, const std::string& source,
@@ -87,7 +66,7 @@ Json id_keyed(const Map& map, Convert convert) {
 // --- camera.json -----------------------------------------------------------------------------
 
 CameraJson parse_camera_json(const Json& json, const std::string& source) {
-    const JsonFields f(json, source, "");
+    JsonReader f = bop_entry(json, source, "");
     CameraJson c;
     c.fx = positive(f, "fx");
     c.fy = positive(f, "fy");
@@ -99,7 +78,7 @@ CameraJson parse_camera_json(const Json& json, const std::string& source) {
         f.fail("image size is " + std::to_string(c.width) + "×" + std::to_string(c.height) +
                ", expected positive width and height");
     c.depth_scale = positive(f, "depth_scale");
-    c.extra = f.extra({"fx", "fy", "cx", "cy", "width", "height", "depth_scale"});
+    c.extra = f.unread();
     return c;
 }
 
@@ -127,27 +106,27 @@ void write_camera_json(const std::string& path, const CameraJson& camera) {
 
 SceneCamera scene_camera_from_json(const Json& json, const std::string& source,
                                    const std::string& context) {
-    const JsonFields f(json, source, context);
+    JsonReader f = bop_entry(json, source, context);
     SceneCamera c;
-    c.K = row_major_3x3(f.numbers("cam_K", 9));
+    c.K = f.matrix3("cam_K");
     c.depth_scale = positive(f, "depth_scale");
     const bool has_R = f.has("cam_R_w2c"), has_t = f.has("cam_t_w2c");
     if (has_R != has_t)
         f.fail(has_R ? "cam_R_w2c without cam_t_w2c" : "cam_t_w2c without cam_R_w2c");
     if (has_R)
         c.cam_from_world =
-            RigidTransform{rotation(f, "cam_R_w2c"), vec3(f.numbers("cam_t_w2c", 3))};
-    c.extra = f.extra({"cam_K", "depth_scale", "cam_R_w2c", "cam_t_w2c"});
+            RigidTransform{f.rotation("cam_R_w2c", kRotationTolerance), f.vec3("cam_t_w2c")};
+    c.extra = f.unread();
     return c;
 }
 
 Json to_json(const SceneCamera& c) {
     Json out = c.extra.is_object() ? c.extra : Json::object();
-    out["cam_K"] = floats(c.K);
+    out["cam_K"] = to_json_array(c.K);
     out["depth_scale"] = c.depth_scale;
     if (c.cam_from_world) {
-        out["cam_R_w2c"] = floats(c.cam_from_world->R);
-        out["cam_t_w2c"] = floats(c.cam_from_world->t);
+        out["cam_R_w2c"] = to_json_array(c.cam_from_world->R);
+        out["cam_t_w2c"] = to_json_array(c.cam_from_world->t);
     } else {
         out.erase("cam_R_w2c");
         out.erase("cam_t_w2c");
@@ -179,19 +158,19 @@ void write_scene_camera(const std::string& path, const SceneCameras& cameras) {
 
 SceneGtInstance scene_gt_instance_from_json(const Json& json, const std::string& source,
                                             const std::string& context) {
-    const JsonFields f(json, source, context);
+    JsonReader f = bop_entry(json, source, context);
     SceneGtInstance g;
     g.obj_id = non_negative_integer(f, "obj_id");
-    g.cam_from_model.R = rotation(f, "cam_R_m2c");
-    g.cam_from_model.t = vec3(f.numbers("cam_t_m2c", 3));
-    g.extra = f.extra({"obj_id", "cam_R_m2c", "cam_t_m2c"});
+    g.cam_from_model.R = f.rotation("cam_R_m2c", kRotationTolerance);
+    g.cam_from_model.t = f.vec3("cam_t_m2c");
+    g.extra = f.unread();
     return g;
 }
 
 Json to_json(const SceneGtInstance& g) {
     Json out = g.extra.is_object() ? g.extra : Json::object();
-    out["cam_R_m2c"] = floats(g.cam_from_model.R);
-    out["cam_t_m2c"] = floats(g.cam_from_model.t);
+    out["cam_R_m2c"] = to_json_array(g.cam_from_model.R);
+    out["cam_t_m2c"] = to_json_array(g.cam_from_model.t);
     out["obj_id"] = g.obj_id;
     return out;
 }
@@ -228,7 +207,7 @@ void write_scene_gt(const std::string& path, const SceneGt& gt) {
 
 SceneGtInfo scene_gt_info_from_json(const Json& json, const std::string& source,
                                     const std::string& context) {
-    const JsonFields f(json, source, context);
+    JsonReader f = bop_entry(json, source, context);
     SceneGtInfo g;
     const std::vector<int> bbox_obj = f.integers("bbox_obj", 4);
     const std::vector<int> bbox_visib = f.integers("bbox_visib", 4);
@@ -239,9 +218,8 @@ SceneGtInfo scene_gt_info_from_json(const Json& json, const std::string& source,
     g.px_count_visib = non_negative_integer(f, "px_count_visib");
     g.visib_fract = f.number("visib_fract");
     if (!(g.visib_fract >= 0.0 && g.visib_fract <= 1.0))
-        f.fail("visib_fract is " + python_float_repr(g.visib_fract) + ", expected 0 to 1");
-    g.extra = f.extra({"bbox_obj", "bbox_visib", "px_count_all", "px_count_valid", "px_count_visib",
-                       "visib_fract"});
+        f.fail("visib_fract", "is " + python_float_repr(g.visib_fract) + ", expected 0 to 1");
+    g.extra = f.unread();
     return g;
 }
 
@@ -286,61 +264,49 @@ void write_scene_gt_info(const std::string& path, const SceneGtInfos& info) {
 
 // --- models_info.json ------------------------------------------------------------------------
 
-void symmetries_from_json(const Json& json, const std::string& source, const std::string& context,
-                          ObjectInfo* info_out) {
-    const JsonFields f(json, source, context);
+void read_symmetries(JsonReader& f, ObjectInfo* info_out) {
     ObjectInfo& info = *info_out;
-    if (f.has("symmetries_discrete")) {
-        const Json& list = f.at("symmetries_discrete");
-        if (!list.is_array())
-            f.fail("symmetries_discrete is " + describe_json_type(list) +
-                   ", expected an array of 4×4 matrices");
-        for (size_t i = 0; i < list.size(); ++i) {
+    if (const Json* list = f.get("symmetries_discrete")) {
+        if (!list->is_array())
+            f.fail("symmetries_discrete",
+                   "is " + describe_json_type(*list) + ", expected an array of 4×4 matrices");
+        for (size_t i = 0; i < list->size(); ++i) {
             const std::string name = "symmetries_discrete[" + std::to_string(i) + "]";
-            const std::vector<double> m = f.as_numbers(list[i], name, 16);
+            const std::vector<double> m = f.as_numbers((*list)[i], name, 16);
             if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
-                f.fail(name + ": last row is [" + python_float_repr(m[12]) + ", " +
-                       python_float_repr(m[13]) + ", " + python_float_repr(m[14]) + ", " +
-                       python_float_repr(m[15]) + "], expected [0, 0, 0, 1]");
+                f.fail(name, "has the last row [" + python_float_repr(m[12]) + ", " +
+                                 python_float_repr(m[13]) + ", " + python_float_repr(m[14]) +
+                                 ", " + python_float_repr(m[15]) + "], expected [0, 0, 0, 1]");
             RigidTransform T;
             for (int r = 0; r < 3; ++r) {
                 for (int c = 0; c < 3; ++c) T.R(r, c) = m[size_t(4 * r + c)];
                 T.t[r] = m[size_t(4 * r + 3)];
             }
             if (!is_rotation(T.R, kRotationTolerance))
-                f.fail(name + ": the 3×3 part is not a rotation matrix");
+                f.fail(name, "has a 3×3 part that is not a rotation matrix");
             info.symmetries_discrete.push_back(T);
         }
     }
-
-    if (f.has("symmetries_continuous")) {
-        const Json& list = f.at("symmetries_continuous");
-        if (!list.is_array())
-            f.fail("symmetries_continuous is " + describe_json_type(list) +
-                   ", expected an array of {\"axis\", \"offset\"} objects");
-        for (size_t i = 0; i < list.size(); ++i) {
-            const std::string name = "symmetries_continuous[" + std::to_string(i) + "]";
-            const JsonFields s(list[i], source,
-                               f.context().empty() ? name : f.context() + ", " + name);
-            ContinuousSymmetry sym;
-            sym.axis = vec3(s.numbers("axis", 3));
-            sym.offset = vec3(s.numbers("offset", 3));
-            if (!(sym.axis.norm() > 0)) s.fail("axis is zero");
-            info.symmetries_continuous.push_back(sym);
-        }
+    for (JsonReader& s : f.elements("symmetries_continuous")) {
+        s.expect_object();
+        ContinuousSymmetry sym;
+        sym.axis = s.vec3("axis");
+        sym.offset = s.vec3("offset");
+        if (!(sym.axis.norm() > 0)) s.fail("axis", "is zero");
+        info.symmetries_continuous.push_back(sym);
     }
 }
 
 ObjectInfo models_info_entry_from_json(const Json& json, const std::string& source,
                                        const std::string& context) {
-    const JsonFields f(json, source, context);
+    JsonReader f = bop_entry(json, source, context);
     ObjectInfo info;
     info.diameter_mm = non_negative(f, "diameter");
     info.bbox_min_mm = {f.number("min_x"), f.number("min_y"), f.number("min_z")};
     info.bbox_size_mm = {non_negative(f, "size_x"), non_negative(f, "size_y"),
                          non_negative(f, "size_z")};
 
-    symmetries_from_json(json, source, context, &info);
+    read_symmetries(f, &info);
     return info;
 }
 

@@ -11,6 +11,7 @@
 #include "ov9d/core/object_info.h"
 #include "ov9d/core/transform.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/io/json_reader.h"
 
 namespace ov9d {
 
@@ -101,11 +102,11 @@ SceneGtInfo scene_gt_info_from_json(const Json& json, const std::string& source,
 ObjectInfo models_info_entry_from_json(const Json& json, const std::string& source,
                                        const std::string& context);
 
-// BOP's `symmetries_discrete` and `symmetries_continuous` keys of `json` (either may be absent),
-// validated as in models_info.json, into info's symmetry lists; and back, with the same number
-// formatting. Shared by models_info.json and the symmetry annotation files.
-void symmetries_from_json(const Json& json, const std::string& source, const std::string& context,
-                          ObjectInfo* info);
+// BOP's `symmetries_discrete` and `symmetries_continuous` keys of the object `reader` reads
+// (either may be absent), validated as in models_info.json, into info's symmetry lists; and
+// back, with the same number formatting. Shared by models_info.json and the symmetry
+// annotation files.
+void read_symmetries(JsonReader& reader, ObjectInfo* info);
 void symmetries_to_json(const ObjectInfo& info, Json* object);
 
 // Whole files, as write_* writes them.

@@ -6,6 +6,7 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset_layout.h"
 
 namespace ov9d {
 
@@ -78,20 +79,21 @@ DatasetSummary scan_dataset(const std::string& root) {
 
     DatasetSummary summary;
     summary.root = root;
+    DatasetLayout layout;
+    layout.root = root;
     for (const auto& [split, name] : find_scenes(root, false)) {
         SceneDir scene;
         scene.split = split;
         scene.name = name;
-        scene.path =
-            (split.empty() ? fs::path(root) / name : fs::path(root) / split / name).string();
-        const fs::path gt_path = fs::path(scene.path) / "scene_gt.json";
+        scene.path = layout.scene_dir(split, name);
+        const std::string gt_path = layout.scene_file(split, name, "scene_gt.json");
         if (is_file(gt_path)) {
-            const SceneGt gt = read_scene_gt(gt_path.string());
+            const SceneGt gt = read_scene_gt(gt_path);
             scene.images = int(gt.size());
             for (const auto& [im_id, instances] : gt) scene.instances += int(instances.size());
         } else {
-            scene.images = int(
-                read_scene_camera((fs::path(scene.path) / "scene_camera.json").string()).size());
+            scene.images =
+                int(read_scene_camera(layout.scene_file(split, name, "scene_camera.json")).size());
         }
         summary.images += scene.images;
         summary.instances += scene.instances;
@@ -102,9 +104,9 @@ DatasetSummary scan_dataset(const std::string& root) {
                     "not a BOP dataset: no <scene>/scene_gt.json or "
                     "<split>/<scene>/scene_gt.json (or scene_camera.json) below it");
 
-    const fs::path models_info = fs::path(root) / "models" / "models_info.json";
+    const std::string models_info = layout.models_info_json();
     if (is_file(models_info))
-        for (const auto& [obj_id, info] : read_models_info(models_info.string()))
+        for (const auto& [obj_id, info] : read_models_info(models_info))
             summary.obj_ids.push_back(obj_id);
     return summary;
 }

@@ -15,12 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void make_folder(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw Error(dir.string(), "cannot create the folder: " + ec.message());
-}
-
 // Record file names are <im_id>.json; anything else in the folder (a temporary) is not one.
 std::vector<int> recorded_frames(const fs::path& dir) {
     std::vector<int> ids;
@@ -39,40 +33,6 @@ std::vector<int> recorded_frames(const fs::path& dir) {
 }
 
 }  // namespace
-
-std::string DatasetLayout::scene_dir(const std::string& split, const std::string& scene) const {
-    return (fs::path(root) / split / scene).string();
-}
-
-std::string DatasetLayout::image_path(const std::string& split, const std::string& scene,
-                                      const char* folder, int im_id, const std::string& ext) const {
-    return (fs::path(scene_dir(split, scene)) / folder / (bop_image_stem(im_id) + ext)).string();
-}
-
-std::string DatasetLayout::mask_path(const std::string& split, const std::string& scene,
-                                     const char* folder, int im_id, int gt_index) const {
-    return (fs::path(scene_dir(split, scene)) / folder /
-            (bop_image_stem(im_id) + "_" + bop_image_stem(gt_index) + ".png"))
-        .string();
-}
-
-std::string DatasetLayout::model_path(int obj_id) const {
-    return (fs::path(root) / "models" / ("obj_" + bop_image_stem(obj_id) + ".ply")).string();
-}
-
-std::string DatasetLayout::state_dir() const {
-    return (fs::path(root) / ".ov9d").string();
-}
-
-std::string DatasetLayout::frame_record_path(const std::string& split, const std::string& scene,
-                                             int im_id) const {
-    return (fs::path(state_dir()) / "frames" / split / scene / (bop_image_stem(im_id) + ".json"))
-        .string();
-}
-
-std::string DatasetLayout::object_record_path(int obj_id) const {
-    return (fs::path(state_dir()) / "objects" / (bop_image_stem(obj_id) + ".json")).string();
-}
 
 Json scene_meta_instance(const ObjectInfo& info) {
     Json instance = {{"obj_id", info.obj_id},
@@ -107,7 +67,7 @@ void write_frame(const DatasetLayout& layout, const std::string& split, const st
                     "frame " + std::to_string(im_id) + ": images and records do not match");
     const fs::path dir = layout.scene_dir(split, scene);
     for (const char* folder : {"rgb", "depth", "nocs", "mask", "mask_visib"})
-        make_folder(dir / folder);
+        make_folders((dir / folder).string());
     write_rgb_image(layout.image_path(split, scene, "rgb", im_id, layout.rgb_ext), *images.rgb);
     write_depth_png(layout.image_path(split, scene, "depth", im_id, ".png"), *images.depth);
     write_nocs_png(layout.image_path(split, scene, "nocs", im_id, ".png"), *images.nocs);
@@ -124,7 +84,7 @@ void write_frame(const DatasetLayout& layout, const std::string& split, const st
                        {"scene_gt_info", gt_info},
                        {"scene_meta", record.meta}};
     const std::string path = layout.frame_record_path(split, scene, im_id);
-    make_folder(fs::path(path).parent_path());
+    make_folders(fs::path(path).parent_path().string());
     // Last: the record is what says the frame is done.
     write_file_atomic(path, dump_python_json(json) + "\n");
 }
@@ -153,7 +113,7 @@ int write_scene_files(const DatasetLayout& layout, const std::string& split,
     }
     if (ids.empty()) return 0;
     const fs::path dir = layout.scene_dir(split, scene);
-    make_folder(dir);
+    make_folders(dir.string());
     write_scene_camera((dir / "scene_camera.json").string(), cameras);
     write_scene_gt_info((dir / "scene_gt_info.json").string(), gt_info);
     write_bop_json((dir / "scene_meta.json").string(), meta);
@@ -164,7 +124,7 @@ int write_scene_files(const DatasetLayout& layout, const std::string& split,
 void write_object_record(const DatasetLayout& layout, const ObjectInfo& info,
                          const Json& objects_entry) {
     const std::string path = layout.object_record_path(info.obj_id);
-    make_folder(fs::path(path).parent_path());
+    make_folders(fs::path(path).parent_path().string());
     const Json json = {{"models_info", models_info_entry_to_json(info)},
                        {"objects", objects_entry}};
     write_file_atomic(path, dump_python_json(json) + "\n");
@@ -183,7 +143,7 @@ Json read_object_record(const DatasetLayout& layout, int obj_id) {
 void write_dataset_root_files(const DatasetLayout& layout, const CameraJson& camera,
                               const std::vector<std::string>& class_list) {
     const fs::path root = layout.root;
-    make_folder(root / "models");
+    make_folders((root / "models").string());
     write_camera_json((root / "camera.json").string(), camera);
     write_bop_json((root / "class_list.json").string(), Json(class_list));
 

@@ -12,28 +12,11 @@
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset_layout.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/rgb_image.h"
 
 namespace ov9d {
-
-// Where everything of a dataset goes (DESIGN.md's layout).
-struct DatasetLayout {
-    std::string root;
-    std::string rgb_ext = ".jpg";  // ".jpg" or ".png"
-
-    std::string scene_dir(const std::string& split, const std::string& scene) const;
-    std::string image_path(const std::string& split, const std::string& scene, const char* folder,
-                           int im_id, const std::string& ext) const;
-    std::string mask_path(const std::string& split, const std::string& scene, const char* folder,
-                          int im_id, int gt_index) const;
-    std::string model_path(int obj_id) const;  // models/obj_000001.ply
-    // ov9d's bookkeeping, hidden from dataset readers.
-    std::string state_dir() const;  // <root>/.ov9d
-    std::string frame_record_path(const std::string& split, const std::string& scene,
-                                  int im_id) const;
-    std::string object_record_path(int obj_id) const;
-};
 
 // What the scene's JSON files hold of one image, as bop_toolkit writes it.
 struct FrameRecord {

@@ -100,4 +100,14 @@ NocsMap read_nocs_exr(const std::string& path) {
     return map;
 }
 
+NocsImage nocs_image_from_png(const NocsPngImage& png) {
+    NocsImage image;
+    image.width = png.width;
+    image.height = png.height;
+    image.channels = png.channels;
+    image.pixels.resize(png.pixels.size());
+    for (std::size_t i = 0; i < png.pixels.size(); ++i) image.pixels[i] = png.pixels[i] / 65535.0f;
+    return image;
+}
+
 }  // namespace ov9d

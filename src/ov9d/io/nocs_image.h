@@ -29,6 +29,13 @@ NocsPngImage nocs_to_png_values(const NocsMap& map);
 // the bbox's min corner, cannot be told from "none" in this format).
 NocsMap nocs_from_png_values(const NocsPngImage& png);
 
+// A NOCS map as estimators read it: full-frame, 3 floats per pixel (xyz in [0, 1]), (0, 0, 0)
+// where the map says "no object" (the PNG convention). Predictions may hold NaN.
+using NocsImage = Image<float>;
+
+// A 16-bit NOCS PNG's values as floats (value / 65535; 0 stays "none").
+NocsImage nocs_image_from_png(const NocsPngImage& png);
+
 void write_nocs_png(const std::string& path, const NocsMap& map);  // atomic
 NocsPngImage read_nocs_png(const std::string& path);               // 3-channel 16-bit PNG
 

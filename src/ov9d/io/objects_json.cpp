@@ -4,13 +4,16 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/io/dataset_layout.h"
 #include "ov9d/io/json_fields.h"
 
 namespace ov9d {
 
 std::map<int, std::string> read_object_categories(const std::string& root) {
     std::map<int, std::string> categories;
-    const std::string path = (std::filesystem::path(root) / "objects.json").string();
+    DatasetLayout layout;
+    layout.root = root;
+    const std::string path = layout.objects_json();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return categories;
     const Json objects = read_json(path);

@@ -13,6 +13,7 @@
 #include "ov9d/core/log.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/json_fields.h"
+#include "ov9d/io/json_reader.h"
 #include "ov9d/mesh/importers.h"
 
 namespace ov9d {
@@ -39,12 +40,6 @@ bool plain_name(const std::string& name) {
     return true;
 }
 
-// "bottle_001" -> "bottle"; a name without '_' is its own category.
-std::string category_from_name(const std::string& name) {
-    const std::size_t cut = name.rfind('_');
-    return cut == std::string::npos || cut == 0 ? name : name.substr(0, cut);
-}
-
 // Whether `inner` is `outer` or below it, both already canonical.
 bool inside(const fs::path& inner, const fs::path& outer) {
     const fs::path rel = inner.lexically_relative(outer);
@@ -63,77 +58,59 @@ void check_scale(double scale_to_mm, const std::string& source) {
                                 std::to_string(scale_to_mm));
 }
 
-ObjectEntry read_entry(const Json& item, std::size_t i, const fs::path& root,
-                       const std::string& manifest) {
-    std::string where = "objects[" + std::to_string(i) + "]";
-    auto fail = [&](const std::string& what) -> void {
-        throw Error(manifest, where + ": " + what);
-    };
-    if (!item.is_object()) fail("expected an object, found " + describe_json_type(item));
+// A non-empty string (absent: "", unless required).
+std::string plain_string(JsonReader& f, const char* key, bool required) {
+    if (!required && !f.has(key)) return "";
+    const std::string value = f.string(key);
+    if (value.empty()) f.fail(key, "is empty");
+    return value;
+}
 
-    static const std::set<std::string> known = {"name", "category", "mesh", "unit", "scale_to_mm"};
-    for (const auto& [key, value] : item.items())
-        if (!known.count(key))
-            fail("unknown key " + in_quotes(key) +
-                 " (expected name, category, mesh, unit or scale_to_mm)");
-
-    auto string_field = [&](const char* key, bool required) -> std::string {
-        if (!item.contains(key)) {
-            if (required) fail(std::string("missing \"") + key + "\"");
-            return {};
-        }
-        const Json& v = item.at(key);
-        if (!v.is_string())
-            fail(std::string("\"") + key + "\" must be a string, not " + describe_json_type(v));
-        if (v.get<std::string>().empty()) fail(std::string("\"") + key + "\" is empty");
-        return v.get<std::string>();
-    };
-
+ObjectEntry read_entry(JsonReader& f, const fs::path& root) {
+    f.expect_object();
     ObjectEntry entry;
-    entry.name = string_field("name", true);
-    where += " (" + in_quotes(entry.name) + ")";
+    entry.name = plain_string(f, "name", true);
+    f.set_context("object " + in_quotes(entry.name));
     if (!plain_name(entry.name))
-        fail("name " + in_quotes(entry.name) + " must not hold '/', '\\' or control characters");
-    entry.category = string_field("category", false);
-    if (entry.category.empty()) entry.category = category_from_name(entry.name);
+        f.fail("name", in_quotes(entry.name) + " must not hold '/', '\\' or control characters");
+    entry.category = plain_string(f, "category", false);
+    if (entry.category.empty()) entry.category = category_of_object_name(entry.name);
     if (!plain_name(entry.category))
-        fail("category " + in_quotes(entry.category) +
-             " must not hold '/', '\\' or control characters");
+        f.fail("category",
+               in_quotes(entry.category) + " must not hold '/', '\\' or control characters");
 
-    if (item.contains("unit") && item.contains("scale_to_mm"))
-        fail("give \"unit\" or \"scale_to_mm\", not both");
-    if (item.contains("unit")) {
-        const std::string unit = string_field("unit", true);
+    const bool has_unit = f.has("unit"), has_scale = f.has("scale_to_mm");
+    if (has_unit && has_scale) f.fail("give \"unit\" or \"scale_to_mm\", not both");
+    if (has_unit) {
+        const std::string unit = plain_string(f, "unit", true);
         try {
             entry.scale_to_mm = unit_scale_to_mm(unit);
         } catch (const Error& e) {
-            fail(e.reason());
+            f.fail("unit", e.reason());
         }
-    } else if (item.contains("scale_to_mm")) {
-        const Json& v = item.at("scale_to_mm");
-        if (!v.is_number()) fail("\"scale_to_mm\" must be a number, not " + describe_json_type(v));
-        entry.scale_to_mm = v.get<double>();
-        if (!std::isfinite(entry.scale_to_mm) || !(entry.scale_to_mm > 0))
-            fail("\"scale_to_mm\" must be a positive number, not " + v.dump());
+    } else if (has_scale) {
+        entry.scale_to_mm = f.number("scale_to_mm");
+        if (!(entry.scale_to_mm > 0))
+            f.fail("scale_to_mm", "must be a positive number, not " +
+                                      python_float_repr(entry.scale_to_mm));
     }
 
-    entry.mesh = string_field("mesh", true);
+    entry.mesh = plain_string(f, "mesh", true);
     const fs::path given(entry.mesh);
     if (given.is_absolute())
-        fail("mesh path " + in_quotes(entry.mesh) +
-             " is absolute; it must be relative to the manifest's folder");
+        f.fail("mesh", in_quotes(entry.mesh) +
+                           " is absolute; it must be relative to the manifest's folder");
     std::error_code ec;
     // weakly_canonical resolves symlinks too, so a link pointing out of the folder is caught.
     const fs::path resolved = fs::weakly_canonical(root / given, ec);
     if (ec || !inside(resolved, root))
-        fail("mesh path " + in_quotes(entry.mesh) + " leaves the manifest's folder " +
-             root.string());
+        f.fail("mesh", in_quotes(entry.mesh) + " leaves the manifest's folder " + root.string());
     if (!fs::exists(resolved, ec))
-        fail("mesh " + in_quotes(entry.mesh) + " not found (looked for " + resolved.string() + ")");
-    if (!fs::is_regular_file(resolved, ec))
-        fail("mesh " + in_quotes(entry.mesh) + " is not a file");
+        f.fail("mesh",
+               in_quotes(entry.mesh) + " not found (looked for " + resolved.string() + ")");
+    if (!fs::is_regular_file(resolved, ec)) f.fail("mesh", in_quotes(entry.mesh) + " is not a file");
     if (!loadable_mesh_file(resolved))
-        fail("mesh " + in_quotes(entry.mesh) + " is not in a format ov9d reads");
+        f.fail("mesh", in_quotes(entry.mesh) + " is not in a format ov9d reads");
     entry.mesh_path = resolved.string();
     return entry;
 }
@@ -171,6 +148,14 @@ double unit_scale_to_mm(const std::string& unit) {
     throw Error("", "unknown unit " + in_quotes(unit) + " (expected mm, cm or m)");
 }
 
+std::string category_of_object_name(const std::string& name) {
+    const std::size_t cut = name.rfind('_');
+    if (cut == std::string::npos || cut == 0 || cut + 1 == name.size()) return name;
+    for (std::size_t i = cut + 1; i < name.size(); ++i)
+        if (!std::isdigit(static_cast<unsigned char>(name[i]))) return name;
+    return name.substr(0, cut);
+}
+
 bool is_mesh_file(const std::string& path) {
     static const std::set<std::string> extensions = {
         ".obj", ".glb", ".gltf", ".ply", ".stl", ".off",  ".dae", ".fbx", ".3ds",
@@ -180,19 +165,16 @@ bool is_mesh_file(const std::string& path) {
 
 ObjectSet read_object_set_manifest(const std::string& manifest_path) {
     const Json doc = read_json(manifest_path);
+    JsonReader reader(doc, manifest_path);
     if (!doc.is_object())
         throw Error(manifest_path,
                     "expected an object with \"objects\", found " + describe_json_type(doc));
-    for (const auto& [key, value] : doc.items())
-        if (key != "objects")
-            throw Error(manifest_path,
-                        "unknown top-level key " + in_quotes(key) + " (expected \"objects\")");
-    if (!doc.contains("objects")) throw Error(manifest_path, "missing \"objects\"");
-    const Json& objects = doc.at("objects");
-    if (!objects.is_array())
+    const Json* objects = reader.get("objects");
+    if (!objects) throw Error(manifest_path, "missing \"objects\"");
+    if (!objects->is_array())
         throw Error(manifest_path,
-                    "\"objects\" must be an array, not " + describe_json_type(objects));
-    if (objects.empty()) throw Error(manifest_path, "\"objects\" is empty");
+                    "\"objects\" must be an array, not " + describe_json_type(*objects));
+    if (objects->empty()) throw Error(manifest_path, "\"objects\" is empty");
 
     std::error_code ec;
     fs::path dir = fs::path(manifest_path).parent_path();
@@ -203,8 +185,9 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
     ObjectSet set;
     set.source = manifest_path;
     std::map<std::string, std::size_t> seen;
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-        ObjectEntry entry = read_entry(objects[i], i, root, manifest_path);
+    std::vector<JsonReader> entries = reader.elements("objects");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        ObjectEntry entry = read_entry(entries[i], root);
         auto [it, inserted] = seen.emplace(entry.name, i);
         if (!inserted)
             throw Error(manifest_path, "objects[" + std::to_string(i) + "]: duplicate name " +
@@ -212,6 +195,7 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
                                            std::to_string(it->second) + "])");
         set.objects.push_back(std::move(entry));
     }
+    reader.finish();
     return set;
 }
 

@@ -22,12 +22,17 @@ struct ObjectSet {
 // Millimetres per unit for "mm", "cm", "m"; throws ov9d::Error on anything else.
 double unit_scale_to_mm(const std::string& unit);
 
+// OmniObject3D names objects <category>_<NNN>: the category is the name without a trailing
+// "_<digits>" ("toy_truck_012" → "toy_truck"); any other name is its own category
+// ("coffee_mug" → "coffee_mug"). The one rule for object sets and `render frame`.
+std::string category_of_object_name(const std::string& name);
+
 // Reads an `objectset.json` manifest:
 //   {"objects": [{"name": "bottle_001", "category": "bottle", "mesh": "bottle_001/fuze.obj",
 //                 "unit": "m"}, ...]}
 // `unit` is mm, cm or m (default mm), or `scale_to_mm` gives the factor. Mesh paths are relative
 // to the manifest and must stay inside its folder. Duplicate names, missing meshes, unknown units
-// and unknown keys throw ov9d::Error. `category` defaults to the name up to its last '_'.
+// and unknown keys throw ov9d::Error. `category` defaults to category_of_object_name(name).
 ObjectSet read_object_set_manifest(const std::string& manifest_path);
 
 // Discovers an OmniObject3D-style tree `<root>/<category>/<object_id>/…/<mesh file>` (e.g.

@@ -1,16 +1,11 @@
 #include "ov9d/render/frame_render.h"
 
-#include <chrono>
-
 #include "ov9d/core/error.h"
+#include "ov9d/core/stopwatch.h"
 
 namespace ov9d {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 MaskImage mask_image(std::vector<std::uint8_t> pixels, int width, int height) {
     MaskImage mask;
@@ -22,18 +17,6 @@ MaskImage mask_image(std::vector<std::uint8_t> pixels, int width, int height) {
 }
 
 }  // namespace
-
-FrameImageFiles frame_image_files(const FrameImages& images, const DepthImage& depth) {
-    FrameImageFiles files;
-    files.rgb = &images.rgb8;
-    files.depth = &depth;
-    files.nocs = &images.nocs;
-    for (const ObjectImages& object : images.objects) {
-        files.masks.push_back(&object.mask);
-        files.masks_visib.push_back(&object.mask_visib);
-    }
-    return files;
-}
 
 SceneGtInfo scene_gt_info_of(const ObjectGt& object) {
     SceneGtInfo info;

@@ -7,7 +7,6 @@
 #include "ov9d/core/camera.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_scene.h"
-#include "ov9d/io/dataset_writer.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/rgb_image.h"
 #include "ov9d/render/embree_device.h"
@@ -60,10 +59,6 @@ struct FrameImages {
 // Throws ov9d::Error on bad settings or a setup without an environment.
 FrameImages render_frame(const EmbreeDevice& device, const FrameSetup& setup, const Camera& camera,
                          const RenderSettings& settings);
-
-// What the dataset writer stores of `images`: its RGB and NOCS, `depth` (depth_mm as BOP's PNG
-// values), and every object's masks by gt index. Points into both; they must outlive the result.
-FrameImageFiles frame_image_files(const FrameImages& images, const DepthImage& depth);
 
 // scene_gt_info.json's entry of one object of render_gt's output.
 SceneGtInfo scene_gt_info_of(const ObjectGt& object);

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <set>
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/json_fields.h"
+#include "ov9d/io/json_reader.h"
 
 namespace ov9d {
 
@@ -14,135 +14,49 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One JSON object of the recipe: typed getters that name the key path in errors, and a final
-// check that every key was one we know, so a typo ("view": 10) is an error, not a default.
-class RecipeObject {
-  public:
-    RecipeObject(const Json& json, std::string source, std::string path)
-        : json_(json), source_(std::move(source)), path_(std::move(path)) {
-        if (!json_.is_object())
-            throw Error(source_,
-                        where() + "is " + describe_json_type(json_) + ", expected an object");
+// Recipe values beyond JSON's types, on the shared typed reader (so errors name the key path).
+std::array<double, 3> triple(JsonReader& o, const char* key, const std::array<double, 3>& fallback) {
+    if (!o.has(key)) return fallback;
+    const std::vector<double> v = o.numbers(key, 3);
+    return {v[0], v[1], v[2]};
+}
+
+// A number or [lo, hi] with lo ≤ hi.
+Range range(JsonReader& o, const char* key, const Range& fallback) {
+    const Json* v = o.get(key);
+    if (!v) return fallback;
+    Range r;
+    if (v->is_number()) {
+        r.lo = r.hi = o.as_number(*v, key);
+    } else if (v->is_array() && v->size() == 2) {
+        const std::vector<double> lohi = o.as_numbers(*v, key, 2);
+        r.lo = lohi[0];
+        r.hi = lohi[1];
+    } else {
+        o.fail(key, "is " + describe_json_type(*v) + ", expected a number or [lo, hi]");
     }
+    if (r.lo > r.hi)
+        o.fail(key, "is [" + python_float_repr(r.lo) + ", " + python_float_repr(r.hi) +
+                        "]: lo is above hi");
+    return r;
+}
 
-    const Json* get(const char* key) {
-        seen_.insert(key);
-        const auto it = json_.find(key);
-        return it == json_.end() || it->is_null() ? nullptr : &*it;
+// JSON: "<key>_min" and "<key>_max" arrays of 3.
+ColorRange color_range(JsonReader& o, const char* key, const ColorRange& fallback) {
+    const std::string k = key, k_min = k + "_min", k_max = k + "_max";
+    ColorRange c;
+    c.lo = triple(o, k_min.c_str(), fallback.lo);
+    c.hi = triple(o, k_max.c_str(), fallback.hi);
+    for (int i = 0; i < 3; ++i) {
+        if (c.lo[size_t(i)] < 0 || c.hi[size_t(i)] < 0)
+            o.fail(k_min, "and " + k_max + " must not be negative");
+        if (c.lo[size_t(i)] > c.hi[size_t(i)])
+            o.fail(k_min, "is above " + k_max + " in channel " + std::to_string(i));
     }
+    return c;
+}
 
-    [[noreturn]] void fail(const char* key, const std::string& what) const {
-        throw Error(source_, name(key) + " " + what);
-    }
-
-    double number(const char* key, double fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        if (!v->is_number()) fail(key, "is " + describe_json_type(*v) + ", expected a number");
-        const double x = v->get<double>();
-        if (!std::isfinite(x)) fail(key, "is not finite");
-        return x;
-    }
-
-    int integer(const char* key, int fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        if (!v->is_number_integer())
-            fail(key, "is " + describe_json_type(*v) + ", expected an integer");
-        const auto x = v->get<std::int64_t>();
-        if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
-            fail(key, "is out of range");
-        return int(x);
-    }
-
-    std::uint64_t unsigned_integer(const char* key, std::uint64_t fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        if (!v->is_number_integer() || (v->is_number_integer() && !v->is_number_unsigned()))
-            fail(key, "is " + describe_json_type(*v) + ", expected a non-negative integer");
-        return v->get<std::uint64_t>();
-    }
-
-    std::string string(const char* key, const std::string& fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        if (!v->is_string()) fail(key, "is " + describe_json_type(*v) + ", expected a string");
-        return v->get<std::string>();
-    }
-
-    std::array<double, 3> triple(const char* key, const std::array<double, 3>& fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        if (!v->is_array() || v->size() != 3)
-            fail(key, "is " + describe_json_type(*v) + ", expected an array of 3 numbers");
-        std::array<double, 3> out{};
-        for (int i = 0; i < 3; ++i) {
-            if (!(*v)[i].is_number() || !std::isfinite((*v)[i].get<double>()))
-                fail(key, "has a non-number at index " + std::to_string(i));
-            out[size_t(i)] = (*v)[i].get<double>();
-        }
-        return out;
-    }
-
-    // A number or [lo, hi] with lo ≤ hi.
-    Range range(const char* key, const Range& fallback) {
-        const Json* v = get(key);
-        if (!v) return fallback;
-        Range r;
-        if (v->is_number()) {
-            r.lo = r.hi = v->get<double>();
-        } else if (v->is_array() && v->size() == 2 && (*v)[0].is_number() && (*v)[1].is_number()) {
-            r.lo = (*v)[0].get<double>();
-            r.hi = (*v)[1].get<double>();
-        } else {
-            fail(key, "is " + describe_json_type(*v) + ", expected a number or [lo, hi]");
-        }
-        if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) fail(key, "is not finite");
-        if (r.lo > r.hi)
-            fail(key, "is [" + python_float_repr(r.lo) + ", " + python_float_repr(r.hi) +
-                          "]: lo is above hi");
-        return r;
-    }
-
-    ColorRange color_range(const char* key, const ColorRange& fallback) {
-        const std::string k = key;
-        ColorRange c;
-        c.lo = triple((k + "_min").c_str(), fallback.lo);
-        c.hi = triple((k + "_max").c_str(), fallback.hi);
-        for (int i = 0; i < 3; ++i) {
-            if (c.lo[size_t(i)] < 0 || c.hi[size_t(i)] < 0)
-                fail((k + "_min").c_str(), "and " + k + "_max must not be negative");
-            if (c.lo[size_t(i)] > c.hi[size_t(i)])
-                fail((k + "_min").c_str(),
-                     "is above " + k + "_max in channel " + std::to_string(i));
-        }
-        return c;
-    }
-
-    RecipeObject child(const char* key) {
-        const Json* v = get(key);
-        static const Json empty = Json::object();
-        return RecipeObject(v ? *v : empty, source_, name(key));
-    }
-
-    // Throws on any key that no getter asked for.
-    void finish() const {
-        for (const auto& item : json_.items())
-            if (!seen_.count(item.key()))
-                throw Error(source_, "unknown key '" + name(item.key().c_str()) +
-                                         "' (see scenes/README.md for the recipe's keys)");
-    }
-
-    std::string name(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  private:
-    std::string where() const { return path_.empty() ? "the recipe " : path_ + " "; }
-    const Json& json_;
-    std::string source_, path_;
-    std::set<std::string> seen_;
-};
-
-void require(bool ok, RecipeObject& o, const char* key, const char* what) {
+void require(bool ok, JsonReader& o, const char* key, const char* what) {
     if (!ok) o.fail(key, what);
 }
 
@@ -155,7 +69,7 @@ std::string resolve_folder(const std::string& folder, const std::string& source)
     return (ec ? p : abs).string();
 }
 
-Camera parse_camera(RecipeObject o) {
+Camera parse_camera(JsonReader o) {
     Camera cam = ycbv_camera();
     const std::string preset = o.string("preset", "ycbv");
     const Json* K = o.get("K");
@@ -186,21 +100,20 @@ Camera parse_camera(RecipeObject o) {
     }
     if (cam.width > 16384 || cam.height > 16384)
         o.fail("width", "and height must be at most 16384");
-    o.finish();
     return cam;
 }
 
-void require_positive(const Range& r, RecipeObject& o, const char* key) {
+void require_positive(const Range& r, JsonReader& o, const char* key) {
     if (!(r.lo > 0)) o.fail(key, "must be positive");
 }
 
-void require_elevation(const Range& r, RecipeObject& o, const char* key) {
+void require_elevation(const Range& r, JsonReader& o, const char* key) {
     if (r.lo < -90 || r.hi > 90) o.fail(key, "must lie within [-90, 90] degrees");
 }
 
-LightsRecipe parse_lights(RecipeObject o) {
+LightsRecipe parse_lights(JsonReader o) {
     LightsRecipe l;
-    l.count = o.range("count", l.count);
+    l.count = range(o, "count", l.count);
     if (l.count.lo < 0 || l.count.hi > 64 || l.count.lo != std::floor(l.count.lo) ||
         l.count.hi != std::floor(l.count.hi))
         o.fail("count", "must be whole numbers in [0, 64]");
@@ -211,31 +124,29 @@ LightsRecipe parse_lights(RecipeObject o) {
         l.type = LightType::Point;
     else
         o.fail("type", "is '" + type + "', expected 'rect' or 'point'");
-    l.distance = o.range("distance", l.distance);
+    l.distance = range(o, "distance", l.distance);
     require_positive(l.distance, o, "distance");
-    l.elevation_deg = o.range("elevation_deg", l.elevation_deg);
+    l.elevation_deg = range(o, "elevation_deg", l.elevation_deg);
     require_elevation(l.elevation_deg, o, "elevation_deg");
-    l.size = o.range("size", l.size);
+    l.size = range(o, "size", l.size);
     require_positive(l.size, o, "size");
-    l.power = o.range("power", l.power);
+    l.power = range(o, "power", l.power);
     if (l.power.lo < 0) o.fail("power", "must not be negative");
-    l.color = o.color_range("color", l.color);
-    o.finish();
+    l.color = color_range(o, "color", l.color);
     return l;
 }
 
-EnvironmentRecipe parse_environment(RecipeObject o, const std::string& source) {
+EnvironmentRecipe parse_environment(JsonReader o, const std::string& source) {
     EnvironmentRecipe e;
-    e.radiance = o.range("radiance", e.radiance);
+    e.radiance = range(o, "radiance", e.radiance);
     if (e.radiance.lo < 0) o.fail("radiance", "must not be negative");
     e.maps_folder = resolve_folder(o.string("maps", ""), source);
-    e.map_strength = o.range("map_strength", e.map_strength);
+    e.map_strength = range(o, "map_strength", e.map_strength);
     if (e.map_strength.lo < 0) o.fail("map_strength", "must not be negative");
-    o.finish();
     return e;
 }
 
-BackgroundRecipe parse_background(RecipeObject o, const std::string& source) {
+BackgroundRecipe parse_background(JsonReader o, const std::string& source) {
     BackgroundRecipe b;
     const std::string type = o.string("type", "constant");
     if (type == "environment")
@@ -251,13 +162,12 @@ BackgroundRecipe parse_background(RecipeObject o, const std::string& source) {
                "is '" + type + "', expected 'environment', 'constant', 'images' or 'ground'");
     const ColorRange fallback =
         b.type == BackgroundType::Ground ? ColorRange{{0.2, 0.2, 0.2}, {0.8, 0.8, 0.8}} : b.color;
-    b.color = o.color_range("color", fallback);
+    b.color = color_range(o, "color", fallback);
     b.images_folder = resolve_folder(o.string("folder", ""), source);
     if (b.type == BackgroundType::Images && b.images_folder.empty())
         o.fail("folder", "is required for background type 'images'");
     if (b.type != BackgroundType::Images && !b.images_folder.empty())
         o.fail("folder", "is only used by background type 'images'");
-    o.finish();
     return b;
 }
 
@@ -290,7 +200,8 @@ Json to_json(const std::array<double, 3>& a) {
 }  // namespace
 
 SingleRecipe parse_single_recipe(const Json& json, const std::string& source) {
-    RecipeObject o(json, source, "");
+    JsonReader o(json, source, UnknownKeys::Error, "", "see scenes/README.md for the recipe's keys");
+    o.expect_object();
     SingleRecipe r;
     r.source = source;
     o.string("comment", "");  // free text, for the recipe's reader
@@ -303,14 +214,14 @@ SingleRecipe parse_single_recipe(const Json& json, const std::string& source) {
     require(r.views_per_scene >= 1 && r.views_per_scene <= 1000000, o, "views_per_scene",
             "must be in [1, 1000000]");
     r.camera = parse_camera(o.child("camera"));
-    const std::array<double, 3> up = o.triple("up", {0, 1, 0});
+    const std::array<double, 3> up = triple(o, "up", {0, 1, 0});
     r.up = Vec3(up[0], up[1], up[2]);
     require(r.up.norm() > 0 && r.up.allFinite(), o, "up", "must not be zero");
-    r.distance = o.range("distance", r.distance);
+    r.distance = range(o, "distance", r.distance);
     require_positive(r.distance, o, "distance");
-    r.elevation_deg = o.range("elevation_deg", r.elevation_deg);
+    r.elevation_deg = range(o, "elevation_deg", r.elevation_deg);
     require_elevation(r.elevation_deg, o, "elevation_deg");
-    r.roll_deg = o.range("roll_deg", r.roll_deg);
+    r.roll_deg = range(o, "roll_deg", r.roll_deg);
     require(r.roll_deg.lo >= -180 && r.roll_deg.hi <= 180, o, "roll_deg",
             "must lie within [-180, 180] degrees");
     r.lights = parse_lights(o.child("lights"));

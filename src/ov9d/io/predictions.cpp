@@ -1,4 +1,4 @@
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,15 +9,10 @@
 #include "ov9d/core/transform.h"
 #include "ov9d/io/atomic_file.h"
 #include "ov9d/io/json_fields.h"
+#include "ov9d/io/json_reader.h"
 
 namespace ov9d {
 namespace {
-
-Json numbers_json(const double* v, int n) {
-    Json a = Json::array();
-    for (int i = 0; i < n; ++i) a.push_back(v[i]);
-    return a;
-}
 
 Json prediction_json(const Prediction& p) {
     Json j = Json::object();
@@ -32,10 +27,9 @@ Json prediction_json(const Prediction& p) {
     j["inliers"] = p.fit.inliers;
     j["time_s"] = p.time_s;
     if (p.fit.ok) {
-        const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R = p.fit.pose.R;
-        j["R"] = numbers_json(R.data(), 9);
-        j["t"] = numbers_json(p.fit.pose.t.data(), 3);
-        j["size"] = numbers_json(p.fit.pose.size.data(), 3);
+        j["R"] = to_json_array(p.fit.pose.R);
+        j["t"] = to_json_array(p.fit.pose.t);
+        j["size"] = to_json_array(p.fit.pose.size);
         j["score"] = p.fit.score;
     } else {
         j["R"] = nullptr;
@@ -44,17 +38,6 @@ Json prediction_json(const Prediction& p) {
         j["score"] = 0.0;
     }
     return j;
-}
-
-std::string string_field(const JsonFields& f, const char* key, bool required) {
-    if (!f.has(key)) {
-        if (required) f.fail(std::string("lacks \"") + key + "\"");
-        return "";
-    }
-    const Json& v = f.at(key);
-    if (!v.is_string())
-        f.fail(std::string(key) + " is " + describe_json_type(v) + ", expected a string");
-    return v.get<std::string>();
 }
 
 }  // namespace
@@ -77,50 +60,83 @@ void write_predictions_json(const std::string& path, const PredictionsFile& file
 }
 
 PredictionsFile parse_predictions_json(const Json& json, const std::string& source) {
+    // Other tools' files may carry more: reported, not refused.
+    JsonReader top(json, source, UnknownKeys::Warn);
     if (!json.is_object()) throw Error(source, "expected an object with \"predictions\"");
-    JsonFields top(json, source, "");
     PredictionsFile file;
-    file.method = string_field(top, "method", false);
-    if (top.has("options")) file.options = top.at("options");
+    file.source = source;
+    file.method = top.string("method", "");
+    if (const Json* options = top.get("options")) file.options = *options;
     if (!top.has("predictions") || !top.at("predictions").is_array())
         throw Error(source, "expected \"predictions\": an array");
-    const Json& list = top.at("predictions");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string context = "prediction " + std::to_string(i);
-        if (!list[i].is_object()) throw Error(source, context + ": expected an object");
-        JsonFields f(list[i], source, context);
+    for (JsonReader& f : top.elements("predictions")) {
+        f.expect_object();
         Prediction p;
-        p.scene = string_field(f, "scene", true);
-        p.split = string_field(f, "split", false);
-        p.category = string_field(f, "category", false);
+        p.scene = f.string("scene");
+        p.has_split = f.has("split");
+        p.split = f.string("split", "");
+        p.category = f.string("category", "");
         p.im_id = f.integer("im_id");
         p.gt_index = f.integer("gt_index");
         p.obj_id = f.integer("obj_id");
-        p.fit.status = string_field(f, "status", false);
-        if (!f.has("status")) p.fit.status = "ok";
+        p.fit.status = f.string("status", "ok");
         p.fit.ok = p.fit.status == "ok";
-        p.fit.score = f.has("score") ? f.number("score") : 1.0;
-        p.fit.points = f.has("points") ? f.integer("points") : 0;
-        p.fit.inliers = f.has("inliers") ? f.integer("inliers") : 0;
-        p.time_s = f.has("time_s") ? f.number("time_s") : 0.0;
+        p.fit.score = f.number("score", 1.0);
+        p.fit.points = f.integer("points", 0);
+        p.fit.inliers = f.integer("inliers", 0);
+        p.time_s = f.number("time_s", 0.0);
         if (p.fit.ok) {
-            const std::vector<double> R = f.numbers("R", 9), t = f.numbers("t", 3),
-                                      size = f.numbers("size", 3);
-            for (int r = 0; r < 3; ++r) {
-                for (int c = 0; c < 3; ++c) p.fit.pose.R(r, c) = R[3 * r + c];
-                p.fit.pose.t[r] = t[r];
-                p.fit.pose.size[r] = size[r];
-            }
-            if (!is_rotation(p.fit.pose.R, 1e-3)) f.fail("R is not a rotation");
-            if (!(p.fit.pose.size.minCoeff() >= 0)) f.fail("size has a negative extent");
+            p.fit.pose.R = f.rotation("R");
+            p.fit.pose.t = f.vec3("t");
+            p.fit.pose.size = f.vec3("size");
+            if (!(p.fit.pose.size.minCoeff() >= 0)) f.fail("size", "has a negative extent");
+        } else {
+            // A failed prediction's pose is null; whatever it holds is not used.
+            for (const char* key : {"R", "t", "size"}) f.get(key);
         }
         file.predictions.push_back(std::move(p));
     }
+    top.finish();
     return file;
 }
 
 PredictionsFile read_predictions_json(const std::string& path) {
     return parse_predictions_json(read_json(path), path);
+}
+
+PredictionIndex::PredictionIndex(
+    const std::vector<Prediction>& predictions,
+    const std::vector<std::pair<std::string, std::string>>& dataset_scenes,
+    const std::string& source) {
+    std::map<std::string, std::vector<std::string>> splits_of_scene;
+    for (const auto& [split, scene] : dataset_scenes) splits_of_scene[scene].push_back(split);
+    for (const Prediction& p : predictions) {
+        std::string split = p.split;
+        if (!p.has_split) {
+            const auto it = splits_of_scene.find(p.scene);
+            if (it == splits_of_scene.end()) continue;  // no such scene: matches nothing
+            if (it->second.size() > 1) {
+                std::string splits;
+                for (const std::string& s : it->second)
+                    splits += (splits.empty() ? "'" : ", '") + s + "'";
+                throw Error(source, "a prediction names scene '" + p.scene +
+                                        "' without a split, and the dataset has that scene in "
+                                        "splits " +
+                                        splits + "; give each prediction its \"split\"");
+            }
+            split = it->second.front();
+        }
+        if (!by_instance_.emplace(Key{split, p.scene, p.im_id, p.gt_index}, &p).second)
+            throw Error(source, "two predictions for " + (split.empty() ? "" : split + "/") +
+                                    p.scene + " im " + std::to_string(p.im_id) + " gt " +
+                                    std::to_string(p.gt_index));
+    }
+}
+
+const Prediction* PredictionIndex::find(const std::string& split, const std::string& scene,
+                                        int im_id, int gt_index) const {
+    const auto it = by_instance_.find(Key{split, scene, im_id, gt_index});
+    return it == by_instance_.end() ? nullptr : it->second;
 }
 
 bool scenes_are_numeric(const std::vector<Prediction>& predictions) {

@@ -8,7 +8,7 @@
 
 #include "../cli/run_cli.h"
 #include "ov9d/core/error.h"
-#include "ov9d/estimate/predictions.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d {
 namespace {

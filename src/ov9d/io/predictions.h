@@ -2,16 +2,20 @@
 // estimator's output and the evaluator's input; and BOP's results CSV for numeric scenes.
 #pragma once
 
+#include <map>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
-#include "ov9d/estimate/instance_fit.h"
+#include "ov9d/io/instance_fit.h"
 #include "ov9d/io/bop_json.h"
 
 namespace ov9d {
 
 struct Prediction {
-    std::string split;  // "" when scenes sit at the dataset root
+    std::string split;       // "" when scenes sit at the dataset root
+    bool has_split = true;   // false: the file named no split (matched by scene name alone)
     std::string scene;  // scene folder name
     int im_id = 0;
     int gt_index = 0;
@@ -22,6 +26,7 @@ struct Prediction {
 };
 
 struct PredictionsFile {
+    std::string source;  // the file it was read from, for messages ("" when made in memory)
     std::string method;  // "pca" or "nocs"
     Json options = Json::object();
     std::vector<Prediction> predictions;
@@ -40,6 +45,24 @@ std::string predictions_json_text(const PredictionsFile& file);
 // prediction without a pose.
 PredictionsFile read_predictions_json(const std::string& path);
 PredictionsFile parse_predictions_json(const Json& json, const std::string& source);
+
+// The predictions of a file by the dataset instance each is for: (split, scene, im_id,
+// gt_index), or, for a prediction that names no split, the one split holding a scene of that
+// name. Throws ov9d::Error naming the file (`source`) on two predictions for one instance, and
+// on a split-less prediction whose scene name stands in several splits of the dataset.
+class PredictionIndex {
+  public:
+    PredictionIndex(const std::vector<Prediction>& predictions,
+                    const std::vector<std::pair<std::string, std::string>>& dataset_scenes,
+                    const std::string& source);
+    // The prediction for an instance, or nullptr.
+    const Prediction* find(const std::string& split, const std::string& scene, int im_id,
+                           int gt_index) const;
+
+  private:
+    using Key = std::tuple<std::string, std::string, int, int>;
+    std::map<Key, const Prediction*> by_instance_;
+};
 
 // True when every scene name is a number (BOP's scene ids), so BOP's CSV can name them.
 bool scenes_are_numeric(const std::vector<Prediction>& predictions);

@@ -1,7 +1,7 @@
 // The recipe's asset folders: which files count as images and in what order, background
 // photographs decoded to linear RGB and scaled to cover the frame (the crop choosing which part
 // shows), and lat-long environment maps aligned to up, turned about it and scaled.
-#include "ov9d/render/asset_folders.h"
+#include "ov9d/generate/asset_folders.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -1,10 +1,11 @@
-#include "ov9d/estimate/nocs_source.h"
+#include "ov9d/io/nocs_source.h"
 
 #include <cstdio>
 #include <filesystem>
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/bop_images.h"
+#include "ov9d/io/dataset_layout.h"
 #include "ov9d/io/image_file.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/npy.h"
@@ -23,15 +24,17 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 std::string find_predicted_nocs(const std::string& pred_root, const std::string& split,
                                 const std::string& scene, int im_id, int gt_index) {
-    const std::string file = bop_instance_stem(im_id, gt_index);
-    std::vector<fs::path> folders;
-    if (!split.empty()) folders.push_back(fs::path(pred_root) / split / scene / "nocs");
-    folders.push_back(fs::path(pred_root) / scene / "nocs");
-    for (const fs::path& folder : folders)
+    // A network's outputs mirror the dataset's layout, with or without its split folder.
+    DatasetLayout predictions;
+    predictions.root = pred_root;
+    std::vector<std::string> splits;
+    if (!split.empty()) splits.push_back(split);
+    splits.push_back("");
+    for (const std::string& s : splits)
         for (const char* ext : {".png", ".exr", ".npy"}) {
             std::error_code ec;
-            const fs::path p = folder / (file + ext);
-            if (fs::is_regular_file(p, ec)) return p.string();
+            const std::string p = predictions.instance_path(s, scene, "nocs", im_id, gt_index, ext);
+            if (fs::is_regular_file(p, ec)) return p;
         }
     return "";
 }
@@ -55,9 +58,9 @@ NocsImage read_predicted_nocs(const std::string& path) {
     throw Error(path, "a NOCS prediction must be .png, .exr or .npy");
 }
 
-NocsImage read_dataset_nocs(const std::string& scene_path, int im_id) {
-    return nocs_image_from_png(
-        read_nocs_png((fs::path(scene_path) / "nocs" / (bop_image_stem(im_id) + ".png")).string()));
+NocsImage read_dataset_nocs(const DatasetLayout& layout, const std::string& split,
+                            const std::string& scene, int im_id) {
+    return nocs_image_from_png(read_nocs_png(layout.nocs_path(split, scene, im_id)));
 }
 
 }  // namespace ov9d

@@ -1,4 +1,4 @@
-#include "ov9d/render/asset_folders.h"
+#include "ov9d/generate/asset_folders.h"
 
 #include <OpenImageIO/imageio.h>
 
