@@ -439,3 +439,41 @@ TEST(RenderFrameCli, NameAndCategoryNameTheSceneAndTheObject) {
 
 }  // namespace
 }  // namespace ov9d::test
+
+namespace ov9d::test {
+namespace {
+
+// A 5 m object seen from 4 diagonals: its depth does not fit 16 bits at 0.1 mm, so the frame's
+// depth_scale grows (recorded in scene_camera.json) instead of clamping, and `ov9d check`
+// accepts the dataset, NOCS against depth included.
+TEST(RenderFrameCli, AFiveMetreObjectGetsALargerDepthScaleNotClampedDepth) {
+    const std::string out = make_temp_dir("frame_truck") + "/truck";
+    const std::string truck = std::string(OV9D_TEST_DATA) + "/meshes/CesiumMilkTruck.glb";
+    CliResult r = run_ov9d("render frame --object " + quoted(truck) +
+                           " --unit m --out " + quoted(out) + " --spp 1 --width 160 --height 120");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("clamped"), std::string::npos) << r.err;
+    const SceneCamera camera = read_scene_camera(out + "/train/cesiummilktruck_000/scene_camera.json").at(0);
+    const double diag = read_models_info(out + "/models/models_info.json").at(1).diagonal_mm();
+    ASSERT_GT(diag, 4000);  // the truck really is metres long
+    // The farthest surface is within half a diagonal beyond the centre: 0.1 cannot hold it.
+    EXPECT_GT(camera.depth_scale, 0.1);
+    EXPECT_LE(camera.depth_scale, 1.0);
+    const DepthImage depth = read_depth_png(out + "/train/cesiummilktruck_000/depth/000000.png");
+    int surface = 0;
+    for (std::uint16_t d : depth.pixels) {
+        EXPECT_LT(d, 65535);
+        if (d == 0) continue;
+        ++surface;
+        // Every visible depth lies within the object's reach of the camera (4 ± 0.5 diagonals).
+        EXPECT_GT(d * camera.depth_scale, 3.4 * diag);
+        EXPECT_LT(d * camera.depth_scale, 4.6 * diag);
+    }
+    EXPECT_GT(surface, 100);
+    CliResult check = run_ov9d("check " + quoted(out));
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+    fs::remove_all(fs::path(out).parent_path());
+}
+
+}  // namespace
+}  // namespace ov9d::test

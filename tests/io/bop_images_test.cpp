@@ -168,3 +168,31 @@ TEST(BopImages, DepthMmToPngRoundsAndClamps) {
 
 }  // namespace
 }  // namespace ov9d
+
+namespace ov9d {
+namespace {
+
+TEST(BopImages, DepthScaleGrowsAlongOneTwoFiveOnlyWhenDepthWouldClamp) {
+    // 6553.5 mm is the last depth 0.1 mm holds (65535 levels; 65535.5 rounds up to 65536).
+    EXPECT_EQ(depth_scale_to_fit({0, 1000, 6553.4f}, 0.1), 0.1);
+    EXPECT_EQ(depth_scale_to_fit({6553.6f}, 0.1), 0.2);
+    EXPECT_EQ(depth_scale_to_fit({13107.0f}, 0.1), 0.2);
+    EXPECT_EQ(depth_scale_to_fit({13107.2f}, 0.1), 0.5);
+    EXPECT_EQ(depth_scale_to_fit({24700.0f}, 0.1), 0.5);  // a 5 m object at 5 diagonals
+    EXPECT_EQ(depth_scale_to_fit({70000.0f}, 0.1), 2.0);
+    EXPECT_EQ(depth_scale_to_fit({4.0e8f}, 0.1), 10000.0);
+    // The recipe's own value when it fits, also off the 1-2-5 sequence; the next above it if not.
+    EXPECT_EQ(depth_scale_to_fit({9000.0f}, 0.15), 0.15);
+    EXPECT_EQ(depth_scale_to_fit({10000.0f}, 0.15), 0.2);
+    // No surface does not count.
+    EXPECT_EQ(depth_scale_to_fit({0, INFINITY, NAN, -5}, 0.1), 0.1);
+    EXPECT_THROW(depth_scale_to_fit({1}, 0), Error);
+    // What it picks holds the depth, and depth_mm_to_png then stores it without clamping.
+    const double scale = depth_scale_to_fit({24700.0f, 500.0f}, 0.1);
+    const DepthImage png = depth_mm_to_png({24700.0f, 500.0f}, 2, 1, scale);
+    EXPECT_EQ(png.pixels[0], 49400);
+    EXPECT_EQ(png.pixels[1], 1000);
+}
+
+}  // namespace
+}  // namespace ov9d

@@ -318,7 +318,7 @@ TEST(BopScene, ModelsInfoAndCameraErrors) {
         "obj 3, symmetries_continuous[0]: axis is zero");
     EXPECT_EQ(failure(parse_models_info,
                       "{\"3\": {" + box + R"(, "symmetries_continuous": [{"axis": [0, 0, 1]}]}})"),
-              "obj 3, symmetries_continuous[0]: missing offset");
+              "obj 3: missing symmetries_continuous[0].offset");
     EXPECT_EQ(failure(parse_models_info, R"({"3": {"diameter": -1}})"),
               "obj 3: diameter is -1.0, expected >= 0");
     EXPECT_EQ(failure(parse_models_info, R"({"x1": {}})"),

@@ -254,3 +254,29 @@ TEST(ObjectSet, OpenPicksManifestOrDiscovery) {
 
 }  // namespace
 }  // namespace ov9d
+
+namespace ov9d::test {
+namespace {
+
+// One rule for object sets and `render frame`: only a trailing _<digits> is a number.
+TEST(ObjectSet, CategoryIsTheNameWithoutItsTrailingNumber) {
+    EXPECT_EQ(category_of_object_name("bottle_001"), "bottle");
+    EXPECT_EQ(category_of_object_name("toy_truck_012"), "toy_truck");
+    EXPECT_EQ(category_of_object_name("thing_1"), "thing");
+    EXPECT_EQ(category_of_object_name("coffee_mug"), "coffee_mug");
+    EXPECT_EQ(category_of_object_name("mug"), "mug");
+    EXPECT_EQ(category_of_object_name("_001"), "_001");
+    EXPECT_EQ(category_of_object_name("cup_"), "cup_");
+    EXPECT_EQ(category_of_object_name("cup_01a"), "cup_01a");
+    // A manifest entry without a category gets the same.
+    TempDir dir;
+    dir.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const ObjectSet set = read_object_set_manifest(dir.write(
+        "set.json", R"({"objects": [{"name": "coffee_mug", "mesh": "a.obj"},
+                                    {"name": "toy_truck_012", "mesh": "a.obj"}]})"));
+    EXPECT_EQ(set.objects[0].category, "coffee_mug");
+    EXPECT_EQ(set.objects[1].category, "toy_truck");
+}
+
+}  // namespace
+}  // namespace ov9d::test

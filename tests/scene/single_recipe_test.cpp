@@ -163,7 +163,7 @@ TEST(SingleRecipe, UnknownKeysNameTheirDottedPath) {
 }
 
 TEST(SingleRecipe, WrongTypes) {
-    expect_error("[]", "the recipe is an array, expected an object");
+    expect_error("[]", "is an array, expected an object");
     expect_error(R"({"views": "10"})", "views is a string, expected an integer");
     expect_error(R"({"views": 10.5})", "views is a number, expected an integer");
     expect_error(R"({"lights": 3})", "lights is a number, expected an object");
@@ -171,7 +171,7 @@ TEST(SingleRecipe, WrongTypes) {
     expect_error(R"({"distance": [1, 2, 3]})", "distance is an array, expected a number or");
     expect_error(R"({"split": 1})", "split is a number, expected a string");
     expect_error(R"({"up": [0, 1]})", "up is an array, expected an array of 3 numbers");
-    expect_error(R"({"up": [0, "1", 0]})", "up has a non-number at index 1");
+    expect_error(R"({"up": [0, "1", 0]})", "up[1] is a string, expected a number");
     expect_error(R"({"depth_scale": "0.1"})", "depth_scale is a string, expected a number");
     expect_error(R"({"camera": {"preset": "kinect"}})", "camera.preset is 'kinect'");
     expect_error(R"({"lights": {"type": "spot"}})",

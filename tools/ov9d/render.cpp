@@ -28,7 +28,11 @@ int render_frame_command(const FrameDatasetJob& job) {
     char rgb_detail[64];
     std::snprintf(rgb_detail, sizeof rgb_detail, "%d×%d, %d spp", r.width, r.height, job.spp);
     stage("rgb", r.rgb_s, rgb_detail);
-    stage("write", r.write_s);
+    char write_detail[96] = "";
+    if (r.depth_scale != 0.1)
+        std::snprintf(write_detail, sizeof write_detail,
+                      "depth_scale %g mm (0.1 would clamp the farthest depth)", r.depth_scale);
+    stage("write", r.write_s, write_detail);
     std::printf("%s: %d×%d, %d spp, %d object pixels (visib_fract %.3f) -> %s in %.2f s\n",
                 r.name.c_str(), r.width, r.height, job.spp, r.gt_info.px_count_visib,
                 r.gt_info.visib_fract, job.out.c_str(), r.wall_s);

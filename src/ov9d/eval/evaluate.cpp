@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/stopwatch.h"
 #include "ov9d/eval/curve_plot.h"
 #include "ov9d/eval/nocs_compat.h"
 #include "ov9d/io/atomic_file.h"
@@ -57,9 +58,7 @@ EvalOutcome evaluate(const EvalJob& job) {
         o.markdown += "\n" + nocs_compat_markdown(compat);
     }
 
-    std::error_code ec;
-    fs::create_directories(job.out, ec);
-    if (ec) throw Error(job.out, "cannot create the report folder: " + ec.message());
+    make_folders(job.out);
     const fs::path out(job.out);
     write_file_atomic((out / "report.md").string(), o.markdown);
     write_file_atomic((out / "instances.csv").string(), instances_csv(o.input));
@@ -67,7 +66,7 @@ EvalOutcome evaluate(const EvalJob& job) {
     write_file_atomic((out / "curves.svg").string(), curves_svg(panels));
     write_image_file((out / "curves.png").string(), curves_png(panels), "png", "", "curves PNG");
     write_file_atomic((out / "report.json").string(), json.dump(2) + "\n");
-    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    o.seconds = seconds_since(start);
     return o;
 }
 

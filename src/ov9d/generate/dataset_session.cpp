@@ -124,9 +124,9 @@ bool DatasetSession::frame_done(const FrameId& frame) const {
     return ov9d::frame_done(layout_, frame.split, frame.scene, frame.im_id);
 }
 
-void DatasetSession::write_frame(const FrameId& frame, const FrameImages& images,
-                                 const Camera& camera, double depth_scale,
-                                 const std::vector<FrameInstance>& instances) const {
+double DatasetSession::write_frame(const FrameId& frame, const FrameImages& images,
+                                   const Camera& camera, double preferred_depth_scale,
+                                   const std::vector<FrameInstance>& instances) const {
     if (instances.size() != images.objects.size())
         throw Error(layout_.scene_dir(frame.split, frame.scene),
                     "frame " + std::to_string(frame.im_id) + ": " +
@@ -134,6 +134,7 @@ void DatasetSession::write_frame(const FrameId& frame, const FrameImages& images
                         std::to_string(images.objects.size()) + " rendered objects");
     std::error_code ec;
     fs::remove(layout_.frame_record_path(frame.split, frame.scene, frame.im_id), ec);
+    const double depth_scale = depth_scale_to_fit(images.depth_mm, preferred_depth_scale);
     const DepthImage depth =
         depth_mm_to_png(images.depth_mm, images.width, images.height, depth_scale);
     FrameRecord record;
@@ -150,6 +151,7 @@ void DatasetSession::write_frame(const FrameId& frame, const FrameImages& images
     }
     ov9d::write_frame(layout_, frame.split, frame.scene, frame.im_id,
                       frame_image_files(images, depth), record);
+    return depth_scale;
 }
 
 void DatasetSession::write_scene(const std::string& split, const std::string& scene) const {

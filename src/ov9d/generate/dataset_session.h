@@ -60,11 +60,13 @@ class DatasetSession {
                          const std::vector<std::string>& scenes);
 
     bool frame_done(const FrameId& frame) const;
-    // Writes one rendered frame: RGB, depth (mm / depth_scale as 16-bit PNG), NOCS and each
-    // instance's masks, atomically, then its record (camera, poses, counts, scene_meta). A frame
-    // done before is forgotten first, so a crash while rewriting it leaves it not done.
-    void write_frame(const FrameId& frame, const FrameImages& images, const Camera& camera,
-                     double depth_scale, const std::vector<FrameInstance>& instances) const;
+    // Writes one rendered frame: RGB, depth (16-bit PNG at the frame's depth_scale: `depth_scale`,
+    // or the next of 0.1, 0.2, 0.5, 1, 2, 5, … that holds its farthest depth), NOCS and each
+    // instance's masks, atomically, then its record (camera with that depth_scale, poses,
+    // counts, scene_meta). A frame done before is forgotten first, so a crash while rewriting it
+    // leaves it not done. Returns the depth_scale used.
+    double write_frame(const FrameId& frame, const FrameImages& images, const Camera& camera,
+                       double depth_scale, const std::vector<FrameInstance>& instances) const;
 
     // scene_camera/gt/gt_info/meta.json of a scene, from the records of its frames.
     void write_scene(const std::string& split, const std::string& scene) const;

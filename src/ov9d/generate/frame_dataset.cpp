@@ -143,18 +143,6 @@ void write_frame_preview(const std::string& path, const FrameImages& images) {
     write_preview_png(path, preview);
 }
 
-CameraJson camera_json(const Camera& camera) {
-    CameraJson c;
-    c.fx = camera.fx();
-    c.fy = camera.fy();
-    c.cx = camera.cx();
-    c.cy = camera.cy();
-    c.width = camera.width;
-    c.height = camera.height;
-    c.depth_scale = kDepthScale;
-    return c;
-}
-
 Model load_frame_object(const FrameDatasetJob& job, const std::string& name) {
     const double scale_to_mm = job.scale_to_mm > 0 ? job.scale_to_mm
                                : job.unit.empty()  ? 1.0
@@ -233,13 +221,10 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     DatasetSession session(layout, identity(), job.force);
     session.register_object(model, objects_entry(job, model.info), "train", {scene});
     const FrameId frame{"train", scene, 0};
-    if (std::any_of(images.depth_mm.begin(), images.depth_mm.end(),
-                    [](float z) { return z / kDepthScale >= 65534.5; }))
-        warn(layout.depth_path("train", scene, 0),
-             "depths beyond 6553.5 mm are clamped; lower --distance");
-    session.write_frame(frame, images, camera, kDepthScale, {{&model.info, camera.cam_from_world}});
+    report.depth_scale =
+        session.write_frame(frame, images, camera, kDepthScale, {{&model.info, camera.cam_from_world}});
     session.write_scene("train", scene);
-    session.write_root_files(camera_json(camera), {model.info.category});
+    session.write_root_files(camera_json_of(camera, kDepthScale), {model.info.category});
     write_frame_preview((fs::path(layout.root) / "preview.png").string(), images);
     report.write_s = seconds_since(start);
     report.wall_s = seconds_since(start_all);

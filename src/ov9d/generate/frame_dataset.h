@@ -34,6 +34,7 @@ struct FrameDatasetReport {
     int vertices = 0, triangles = 0;
     Vec3 size_mm = Vec3::Zero();
     SceneGtInfo gt_info;  // of the object
+    double depth_scale = 0;  // the frame's: 0.1, or more when its farthest depth needs it
     double load_s = 0, bvh_s = 0, gt_s = 0, rgb_s = 0, write_s = 0, wall_s = 0;
 };
 

@@ -101,20 +101,12 @@ RecipeAssets load_assets(const SingleRecipe& recipe) {
 }
 
 // The canonical model of a set entry, named and annotated; throws ov9d::Error when its mesh is
-// broken or its depth would not fit the recipe's depth PNGs.
+// broken.
 Model load_object(const ObjectPlan& plan, const SingleDatasetJob& job) {
     const ObjectEntry& entry = *plan.entry;
     Model model = canonicalize(load_mesh(entry.mesh_path), entry.scale_to_mm);
     if (!(model.info.diagonal_mm() > 0))
         throw Error(entry.mesh_path, "has a degenerate (zero-size) bounding box");
-    // The farthest surface a camera can see must fit the depth PNG's 16 bits.
-    const SingleRecipe& recipe = job.recipe;
-    const double far_mm = (recipe.distance.hi + 0.5) * model.info.diagonal_mm();
-    if (far_mm / recipe.depth_scale > 65535)
-        throw Error(entry.mesh_path, "seen from up to " + std::to_string(int(far_mm)) +
-                                         " mm, beyond the depth PNG's 65535 × depth_scale = " +
-                                         std::to_string(int(65535 * recipe.depth_scale)) +
-                                         " mm; raise the recipe's depth_scale or check the unit");
     model.info.obj_id = plan.obj_id;
     model.info.name = entry.name;
     model.info.category = entry.category;
@@ -134,9 +126,14 @@ Json objects_entry(const ObjectEntry& entry, const ObjectInfo& info) {
 struct StageClock {
     std::mutex mutex;
     StageSeconds seconds;
+    int frames_rescaled = 0;  // written with a depth_scale above the recipe's
     void add(double StageSeconds::*stage, double s) {
         std::lock_guard<std::mutex> lock(mutex);
         seconds.*stage += s;
+    }
+    void count_rescaled() {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++frames_rescaled;
     }
 };
 
@@ -155,9 +152,11 @@ void render_views(const EmbreeDevice& device, const DatasetSession& session,
         clock->add(&StageSeconds::rgb, images.timings.rgb_s);
         const auto start = SteadyClock::now();
         // The one annotated object; a ground plane is scenery (no gt entry, no masks).
-        session.write_frame(plan.frames[k], images, frame.camera(), job.recipe.depth_scale,
-                            {{&model.info, frame.camera().cam_from_world}});  // world = model
+        const double depth_scale =
+            session.write_frame(plan.frames[k], images, frame.camera(), job.recipe.depth_scale,
+                                {{&model.info, frame.camera().cam_from_world}});  // world = model
         clock->add(&StageSeconds::write, seconds_since(start));
+        if (depth_scale != job.recipe.depth_scale) clock->count_rescaled();
         progress->advance();
     });
 }
@@ -219,18 +218,6 @@ std::vector<std::string> class_list_of(const ObjectSet& set) {
     return {categories.begin(), categories.end()};
 }
 
-CameraJson camera_json(const SingleRecipe& recipe) {
-    CameraJson c;
-    c.fx = recipe.camera.fx();
-    c.fy = recipe.camera.fy();
-    c.cx = recipe.camera.cx();
-    c.cy = recipe.camera.cy();
-    c.width = recipe.camera.width;
-    c.height = recipe.camera.height;
-    c.depth_scale = recipe.depth_scale;
-    return c;
-}
-
 }  // namespace
 
 SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
@@ -263,13 +250,14 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
     for (const ObjectPlan& plan : plans) render_object(plan, &run, &report);
     run.progress.finish();
 
-    session.write_root_files(camera_json(recipe), class_list_of(set));
+    session.write_root_files(camera_json_of(recipe.camera, recipe.depth_scale), class_list_of(set));
     if (job.contact_sheet_views > 0) {
         std::vector<ContactSheetSource> rows;
         for (const ObjectPlan& plan : plans) rows.push_back({plan.entry->name, plan.frames});
         report.contact_sheet = session.write_contact_sheet(rows, job.contact_sheet_views);
     }
     report.seconds = run.clock.seconds;
+    report.frames_rescaled = run.clock.frames_rescaled;
     report.wall_s = seconds_since(start_all);
     return report;
 }

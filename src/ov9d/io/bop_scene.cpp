@@ -65,6 +65,18 @@ Json id_keyed(const Map& map, Convert convert) {
 
 // --- camera.json -----------------------------------------------------------------------------
 
+CameraJson camera_json_of(const Camera& camera, double depth_scale) {
+    CameraJson c;
+    c.fx = camera.fx();
+    c.fy = camera.fy();
+    c.cx = camera.cx();
+    c.cy = camera.cy();
+    c.width = camera.width;
+    c.height = camera.height;
+    c.depth_scale = depth_scale;
+    return c;
+}
+
 CameraJson parse_camera_json(const Json& json, const std::string& source) {
     JsonReader f = bop_entry(json, source, "");
     CameraJson c;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ov9d/core/camera.h"
 #include "ov9d/core/object_info.h"
 #include "ov9d/core/transform.h"
 #include "ov9d/io/bop_json.h"
@@ -22,6 +23,9 @@ struct CameraJson {
     double depth_scale = 1.0;
     Json extra = Json::object();
 };
+
+// camera.json of a dataset whose images `camera` takes (its K and size).
+CameraJson camera_json_of(const Camera& camera, double depth_scale);
 
 // One image of scene_camera.json.
 struct SceneCamera {

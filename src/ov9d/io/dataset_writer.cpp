@@ -68,9 +68,9 @@ void write_frame(const DatasetLayout& layout, const std::string& split, const st
     const fs::path dir = layout.scene_dir(split, scene);
     for (const char* folder : {"rgb", "depth", "nocs", "mask", "mask_visib"})
         make_folders((dir / folder).string());
-    write_rgb_image(layout.image_path(split, scene, "rgb", im_id, layout.rgb_ext), *images.rgb);
-    write_depth_png(layout.image_path(split, scene, "depth", im_id, ".png"), *images.depth);
-    write_nocs_png(layout.image_path(split, scene, "nocs", im_id, ".png"), *images.nocs);
+    write_rgb_image(layout.rgb_path(split, scene, im_id), *images.rgb);
+    write_depth_png(layout.depth_path(split, scene, im_id), *images.depth);
+    write_nocs_png(layout.nocs_path(split, scene, im_id), *images.nocs);
     for (size_t g = 0; g < images.masks.size(); ++g) {
         write_mask_png(layout.mask_path(split, scene, "mask", im_id, int(g)), *images.masks[g]);
         write_mask_png(layout.mask_path(split, scene, "mask_visib", im_id, int(g)),
@@ -112,12 +112,11 @@ int write_scene_files(const DatasetLayout& layout, const std::string& split,
         meta[std::to_string(im_id)] = json["scene_meta"];
     }
     if (ids.empty()) return 0;
-    const fs::path dir = layout.scene_dir(split, scene);
-    make_folders(dir.string());
-    write_scene_camera((dir / "scene_camera.json").string(), cameras);
-    write_scene_gt_info((dir / "scene_gt_info.json").string(), gt_info);
-    write_bop_json((dir / "scene_meta.json").string(), meta);
-    write_scene_gt((dir / "scene_gt.json").string(), gt);
+    make_folders(layout.scene_dir(split, scene));
+    write_scene_camera(layout.scene_file(split, scene, "scene_camera.json"), cameras);
+    write_scene_gt_info(layout.scene_file(split, scene, "scene_gt_info.json"), gt_info);
+    write_bop_json(layout.scene_file(split, scene, "scene_meta.json"), meta);
+    write_scene_gt(layout.scene_file(split, scene, "scene_gt.json"), gt);
     return int(ids.size());
 }
 
@@ -142,10 +141,9 @@ Json read_object_record(const DatasetLayout& layout, int obj_id) {
 
 void write_dataset_root_files(const DatasetLayout& layout, const CameraJson& camera,
                               const std::vector<std::string>& class_list) {
-    const fs::path root = layout.root;
-    make_folders((root / "models").string());
-    write_camera_json((root / "camera.json").string(), camera);
-    write_bop_json((root / "class_list.json").string(), Json(class_list));
+    make_folders(layout.models_dir());
+    write_camera_json(layout.camera_json(), camera);
+    write_bop_json(layout.class_list_json(), Json(class_list));
 
     ModelsInfo models_info;
     Json objects = Json::object();
@@ -161,9 +159,9 @@ void write_dataset_root_files(const DatasetLayout& layout, const CameraJson& cam
         models_info[obj_id] = info;
         objects[std::to_string(obj_id)] = json["objects"];
     }
-    write_bop_json((root / "objects.json").string(), objects);
-    write_models_info((root / "models" / "models_info.json").string(), models_info);
-    write_models_info((root / "models_info_with_symmetry.json").string(), models_info);
+    write_bop_json(layout.objects_json(), objects);
+    write_models_info(layout.models_info_json(), models_info);
+    write_models_info(layout.models_info_with_symmetry_json(), models_info);
 }
 
 int remove_stale_temporaries(const std::string& folder) {

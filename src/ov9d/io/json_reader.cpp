@@ -143,7 +143,9 @@ bool JsonReader::has(const std::string& key) {
 
 const Json& JsonReader::at(const std::string& key) {
     const Json* v = get(key);
-    if (!v) fail(key, "is missing");
+    if (!v)
+        throw Error(state_->source,
+                    (context_.empty() ? "" : context_ + ": ") + "missing " + path_of(key));
     return *v;
 }
 
