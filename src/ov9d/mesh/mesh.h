@@ -40,6 +40,14 @@ struct Material {
     int normal_texture = -1;
 };
 
+// The length unit a file declares for its coordinates, as the importer found it.
+struct MeshUnit {
+    double mm_per_unit = 0;  // 0: the file declares none (OBJ, STL, PLY, OFF, ...)
+    // Where the unit comes from ("glTF: metres by specification", "COLLADA <unit
+    // meter=\"0.01\">"), or why there is none ("OBJ declares none").
+    std::string source;
+};
+
 // Positions are in the mesh's own frame and unit until canonicalize() turns them into the model
 // frame (mm, origin at the bounding-box centre). Attributes are per triangle corner
 // (3 per triangle) so seams in UVs and normals survive without splitting vertices.
@@ -58,6 +66,7 @@ struct Mesh {
     std::vector<int> triangle_materials;          // triangles.size(), index into materials
     std::vector<Material> materials;              // at least one after loading
     std::vector<Texture> textures;
+    MeshUnit unit;  // of `positions` as loaded: the file's own coordinates
 
     bool has_uvs() const { return !corner_uvs.empty(); }
     bool has_normals() const { return !corner_normals.empty(); }
