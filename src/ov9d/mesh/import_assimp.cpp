@@ -1,14 +1,18 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <vector>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include <assimp/commonMetaData.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -20,7 +24,9 @@
 #include "ov9d/core/log.h"
 #include "ov9d/mesh/importers.h"
 #include "ov9d/mesh/mesh_builder.h"
+#include "ov9d/mesh/mesh_unit.h"
 #include "ov9d/mesh/texture_image.h"
+#include "ov9d/mesh/xml_root_attribute.h"
 
 namespace ov9d {
 
@@ -264,6 +270,129 @@ void add_mesh(const aiMesh& in, const Eigen::Matrix4d& world_from_mesh, unsigned
     }
 }
 
+const aiMetadataEntry* metadata_entry(const aiMetadata* metadata, const char* key) {
+    if (metadata == nullptr || metadata->mKeys == nullptr || metadata->mValues == nullptr)
+        return nullptr;
+    for (unsigned i = 0; i < metadata->mNumProperties; ++i)
+        if (std::strcmp(metadata->mKeys[i].C_Str(), key) == 0)
+            return metadata->mValues[i].mData ? &metadata->mValues[i] : nullptr;
+    return nullptr;
+}
+
+// assimp 5.2's FBX reader stores UnitScaleFactor as a float; later versions may use a double.
+std::optional<double> metadata_number(const aiMetadata* metadata, const char* key) {
+    const aiMetadataEntry* e = metadata_entry(metadata, key);
+    if (e == nullptr) return std::nullopt;
+    switch (e->mType) {
+        case AI_FLOAT:
+            return *static_cast<const float*>(e->mData);
+        case AI_DOUBLE:
+            return *static_cast<const double*>(e->mData);
+        case AI_INT32:
+            return *static_cast<const std::int32_t*>(e->mData);
+        default:
+            return std::nullopt;
+    }
+}
+
+std::string metadata_string(const aiMetadata* metadata, const char* key) {
+    const aiMetadataEntry* e = metadata_entry(metadata, key);
+    if (e == nullptr || e->mType != AI_AISTRING) return "";
+    return static_cast<const aiString*>(e->mData)->C_Str();
+}
+
+// A value from the file, made safe to put in a one-line message.
+std::string printable(const std::string& value) {
+    std::string out;
+    for (unsigned char c : value.substr(0, 40)) out += c < 0x20 || c == 0x7f ? '?' : char(c);
+    return value.size() > 40 ? out + "..." : out;
+}
+
+std::string upper_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    if (!ext.empty()) ext.erase(0, 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::toupper(c)); });
+    return ext;
+}
+
+// AMF's <amf unit="...">, which assimp checks and then drops. The spec's default is millimetres.
+MeshUnit amf_unit(const std::string& path) {
+    // The root's start tag comes before any geometry; a MiB leaves room for a long prolog.
+    const XmlRootAttribute unit =
+        read_xml_root_attribute(read_file_head(path, std::size_t(1) << 20), "amf", "unit");
+    if (!unit.root_found) return {0, "AMF: no <amf> start tag found to read its unit from"};
+    if (!unit.value) return {1.0, "AMF without a unit attribute: millimetres by specification"};
+    std::string name = *unit.value;
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    static const std::map<std::string, double> kMmPerUnit = {
+        {"millimeter", 1.0}, {"millimeters", 1.0}, {"meter", 1000.0},
+        {"inch", 25.4},      {"feet", 304.8},      {"micron", 0.001}};
+    const auto found = kMmPerUnit.find(name);
+    const std::string quoted = "unit=\"" + printable(*unit.value) + "\"";
+    if (found == kMmPerUnit.end()) return {0, "AMF " + quoted + " is not a unit ov9d knows"};
+    return {found->second, "AMF " + quoted};
+}
+
+// What the file declares for its coordinates, and the uniform scale assimp has already put on
+// the root node for it. assimp 5.2's COLLADA reader multiplies the root by <unit meter> (turning
+// the scene into metres, with no option to stop it); the walk divides that back out so that
+// positions stay the file's own numbers, and an explicit unit applies to those.
+struct DeclaredUnit {
+    MeshUnit unit;
+    double applied_scale = 1.0;
+};
+
+DeclaredUnit declared_unit(const aiScene& scene, const std::string& path) {
+    const std::string format = metadata_string(scene.mMetaData, AI_METADATA_SOURCE_FORMAT);
+    const std::string ext = upper_extension(path);
+    DeclaredUnit out;
+    if (contains(format, "collada")) {
+        // The root is the visual scene, which has no transform of its own: what it holds is the
+        // unit's scale times, for a Z_UP or X_UP file, a rotation (determinant 1).
+        const double s = scene.mRootNode ? std::cbrt(to_eigen(scene.mRootNode->mTransformation)
+                                                         .topLeftCorner<3, 3>()
+                                                         .determinant())
+                                         : 1.0;
+        if (std::isfinite(s) && s != 0) out.applied_scale = s;
+        const double metres = round_to_float_digits(s);
+        if (!(std::isfinite(s) && s > 0))
+            out.unit.source = "COLLADA <unit meter=\"" + format_scale(metres) +
+                              "\"> is not a positive scale; ignored";
+        else if (metres == 1.0)
+            out.unit = {1000.0, "COLLADA: metres (<unit meter=\"1\"> or no <unit>)"};
+        else
+            out.unit = {round_to_float_digits(1000.0 * s),
+                        "COLLADA <unit meter=\"" + format_scale(metres) + "\">"};
+    } else if (contains(format, "fbx")) {
+        // FBX's GlobalSettings: centimetres per unit (the FBX SDK's default when absent, which
+        // assimp reports as 1). OriginalUnitScaleFactor is the authoring tool's unit, kept for
+        // reference; the coordinates are in UnitScaleFactor's.
+        const std::optional<double> factor = metadata_number(scene.mMetaData, "UnitScaleFactor");
+        const double cm = factor ? round_to_float_digits(*factor) : 0.0;
+        if (!factor)
+            out.unit.source = "FBX without a UnitScaleFactor in assimp's metadata";
+        else if (!(std::isfinite(cm) && cm > 0))
+            out.unit.source =
+                "FBX UnitScaleFactor " + format_scale(cm) + " is not a positive scale; ignored";
+        else
+            out.unit = {round_to_float_digits(10.0 * cm),
+                        "FBX UnitScaleFactor " + format_scale(cm) + " (cm per unit)"};
+    } else if (contains(format, "amf") || contains(format, "additive manufacturing")) {
+        out.unit = amf_unit(path);
+    } else if (contains(format, "3mf")) {
+        // assimp reads 3MF's model from its ZIP package and drops <model unit>; reading it here
+        // would take a ZIP reader of our own.
+        out.unit.source = "assimp does not report 3MF's <model unit>";
+    } else if (ext == "OBJ" || ext == "STL" || ext == "PLY" || ext == "OFF") {
+        out.unit.source = ext + " declares none";
+    } else {
+        out.unit.source = "ov9d reads no unit from " + (ext.empty() ? "these" : ext) + " files";
+    }
+    return out;
+}
+
 }  // namespace
 
 bool assimp_reads_extension(const std::string& extension) {
@@ -304,13 +433,17 @@ Mesh import_with_assimp(const std::string& path) {
             convert_material(*scene->mMaterials[m], &textures, &uv_channels[m]));
     if (collected.materials.empty()) collected.materials.push_back(Material{"default"});
 
+    const DeclaredUnit declared = declared_unit(*scene, path);
+
     MeshBuilder builder(path);
     builder.mesh().materials = std::move(collected.materials);
     builder.mesh().textures = std::move(collected.textures);
 
     // Depth-first over the node tree, world_from_node composed on the way down.
     std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack;
-    if (scene->mRootNode) stack.emplace_back(scene->mRootNode, Eigen::Matrix4d::Identity());
+    Eigen::Matrix4d file_from_assimp = Eigen::Matrix4d::Identity();
+    file_from_assimp.topLeftCorner<3, 3>() /= declared.applied_scale;
+    if (scene->mRootNode) stack.emplace_back(scene->mRootNode, file_from_assimp);
     while (!stack.empty()) {
         auto [node, parent] = stack.back();
         stack.pop_back();
@@ -338,7 +471,9 @@ Mesh import_with_assimp(const std::string& path) {
         shown.push_back(message);
         warn(path, "assimp: " + message);
     }
-    return builder.finish();
+    Mesh mesh = builder.finish();
+    mesh.unit = declared.unit;
+    return mesh;
 }
 
 }  // namespace ov9d

@@ -450,7 +450,9 @@ Mesh import_gltf(const std::string& path) {
     // Missing external images are reported per texture below, with their names.
     if (!warnings.empty() && warnings.find("image") == std::string::npos)
         warn(path, "tinygltf: " + trim(warnings));
-    return GltfReader(model, path).read();
+    Mesh mesh = GltfReader(model, path).read();
+    mesh.unit = {1000.0, "glTF: metres by specification"};
+    return mesh;
 }
 
 }  // namespace ov9d

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
 #include "ov9d/mesh/importers.h"
 #include "ov9d/mesh/mesh_builder.h"
 
@@ -112,6 +114,19 @@ Mesh load_mesh(const std::string& path) {
     }
     check_mesh(mesh);
     return mesh;
+}
+
+Model load_model(const std::string& path, const UnitRequest& explicit_unit) {
+    if (explicit_unit.mm_per_unit &&
+        !(std::isfinite(*explicit_unit.mm_per_unit) && *explicit_unit.mm_per_unit > 0))
+        throw Error(path, explicit_unit.source + ": scale to millimetres must be a positive " +
+                              "number, not " + format_scale(*explicit_unit.mm_per_unit));
+    Mesh mesh = load_mesh(path);
+    UnitChoice unit = choose_unit(mesh.unit, explicit_unit);
+    if (!unit.warning.empty()) warn(path, unit.warning);
+    Model model = canonicalize(std::move(mesh), unit.mm_per_unit);
+    model.unit = std::move(unit);
+    return model;
 }
 
 }  // namespace ov9d

@@ -46,6 +46,8 @@ Model canonicalize(Mesh mesh, double scale_to_mm) {
     model.info.bbox_size_mm = size;
     model.info.bbox_min_mm = -0.5 * size;
     model.info.diameter_mm = diameter(mesh.positions);
+    model.unit.mm_per_unit = scale_to_mm;
+    model.unit.declared = mesh.unit;
     model.mesh = std::move(mesh);
     return model;
 }

@@ -6,16 +6,19 @@
 
 #include "ov9d/core/object_info.h"
 #include "ov9d/mesh/mesh.h"
+#include "ov9d/mesh/mesh_unit.h"
 
 namespace ov9d {
 
 struct Model {
     Mesh mesh;
     ObjectInfo info;  // bbox_min_mm = -bbox_size_mm / 2 after canonicalisation
+    UnitChoice unit;  // the scale applied to the file's coordinates, and why
 };
 
 // Scales positions by `scale_to_mm`, moves the origin to the bounding-box centre, leaves the
 // axes alone; fills info's bbox and diameter (obj_id, name, category are left to the caller).
+// Takes the scale as given, whatever the mesh declares; load_model() chooses it.
 Model canonicalize(Mesh mesh, double scale_to_mm);
 
 // bbox (min and size) of the positions.
