@@ -37,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         ov9d::ObjectSet set = ov9d::read_object_set_manifest(path);
         for (const ov9d::ObjectEntry& e : set.objects)
-            if (e.name.empty() || !(e.scale_to_mm > 0)) __builtin_trap();  // invariants
+            if (e.name.empty() || (e.scale_to_mm && !(*e.scale_to_mm > 0)))
+                __builtin_trap();  // invariants
     } catch (const ov9d::Error&) {
     }
     return 0;

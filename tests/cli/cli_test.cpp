@@ -126,6 +126,89 @@ TEST(Cli, InfoOnTheExampleManifestListsItsObjects) {
         EXPECT_NE(t.out.find(name), std::string::npos) << name;
 }
 
+// The unit each mesh was read in, and where it came from, in both forms of `ov9d info`.
+TEST(Cli, InfoShowsTheUnitAndWhereItCameFrom) {
+    CliResult box = run_ov9d("info " + quoted(kData + "/meshes/BoxTextured.glb"));
+    ASSERT_EQ(box.exit_code, 0) << box.err;
+    EXPECT_EQ(box.err, "");
+    EXPECT_NE(box.out.find("1000.0 × 1000.0 × 1000.0"), std::string::npos) << box.out;
+    EXPECT_NE(box.out.find("unit: m (glTF: metres by specification)\n"), std::string::npos)
+        << box.out;
+
+    CliResult fuze = run_ov9d("info " + quoted(kData + "/meshes/fuze.obj"));
+    ASSERT_EQ(fuze.exit_code, 0) << fuze.err;
+    EXPECT_NE(fuze.out.find("0.1 × 0.1 × 0.2"), std::string::npos)
+        << fuze.out;  // metres, read as mm
+    EXPECT_NE(fuze.out.find("unit: mm (default; OBJ declares none)\n"), std::string::npos)
+        << fuze.out;
+
+    CliResult duck = run_ov9d("info --json " + quoted(kData + "/meshes/duck.dae"));
+    ASSERT_EQ(duck.exit_code, 0) << duck.err;
+    const json d = json::parse(duck.out)["objects"][0];
+    EXPECT_EQ(d["unit"]["mm_per_unit"], 10.0);
+    EXPECT_EQ(d["unit"]["description"], "unit: cm (COLLADA <unit meter=\"0.01\">)");
+    EXPECT_EQ(d["unit"]["declared_mm_per_unit"], 10.0);
+    EXPECT_EQ(d["unit"]["declared"], "COLLADA <unit meter=\"0.01\">");
+    EXPECT_NEAR(d["bbox_size_mm"][0].get<double>(), 1654.784, 0.01);
+    EXPECT_NEAR(d["bbox_size_mm"][1].get<double>(), 1540.406, 0.01);
+    EXPECT_NEAR(d["bbox_size_mm"][2].get<double>(), 1152.534, 0.01);
+
+    CliResult spider = run_ov9d("info --json " + quoted(kData + "/meshes/spider.fbx"));
+    ASSERT_EQ(spider.exit_code, 0) << spider.err;
+    const json sp = json::parse(spider.out)["objects"][0];
+    EXPECT_EQ(sp["unit"]["description"], "unit: cm (FBX UnitScaleFactor 1 (cm per unit))");
+    EXPECT_NEAR(sp["bbox_size_mm"][2].get<double>(), 193382.4, 0.5);
+
+    CliResult obj = run_ov9d("info --json --unit m " + quoted(kData + "/meshes/fuze.obj"));
+    ASSERT_EQ(obj.exit_code, 0) << obj.err;
+    const json o = json::parse(obj.out)["objects"][0]["unit"];
+    EXPECT_EQ(o["description"], "unit: m (--unit m)");
+    EXPECT_TRUE(o["declared_mm_per_unit"].is_null());
+    EXPECT_EQ(o["declared"], "OBJ declares none");
+}
+
+TEST(Cli, InfoExplicitUnitOverridesTheFilesWithAWarning) {
+    const std::string box = kData + "/meshes/BoxTextured.glb";
+    CliResult r = run_ov9d("info --unit mm " + quoted(box));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "warning: " + box +
+                         ": --unit mm (1 mm/unit) contradicts the unit the file declares, m "
+                         "(glTF: metres by specification); using 1 mm/unit\n");
+    EXPECT_NE(r.out.find("1.0 × 1.0 × 1.0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("unit: mm (--unit mm; the file declares m: glTF: metres by "
+                         "specification)"),
+              std::string::npos)
+        << r.out;
+    // Agreeing is silent.
+    CliResult m = run_ov9d("info --unit m " + quoted(box));
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_EQ(m.err, "");
+    EXPECT_NE(m.out.find("unit: m (glTF: metres by specification; --unit m agrees)"),
+              std::string::npos)
+        << m.out;
+}
+
+// The example manifest gives every object a unit; Duck.glb's scale_to_mm 100 overrides its
+// declared metres (1.65 m of duck) and says so.
+TEST(Cli, InfoOnTheExampleManifestNamesEachObjectsUnit) {
+    CliResult r = run_ov9d("info --json " + quoted(kExamples + "/objectset.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json objects = json::parse(r.out)["objects"];
+    ASSERT_EQ(objects.size(), 4u);
+    EXPECT_EQ(objects[0]["unit"]["description"], "unit: m (manifest unit)");
+    EXPECT_EQ(objects[1]["unit"]["description"], "scale 15 mm/unit (manifest scale_to_mm)");
+    EXPECT_EQ(objects[2]["unit"]["description"],
+              "scale 100 mm/unit (manifest scale_to_mm; the file declares m: glTF: metres by "
+              "specification)");
+    EXPECT_NEAR(objects[2]["bbox_size_mm"][0].get<double>(), 165.48, 0.01);
+    EXPECT_EQ(objects[3]["unit"]["description"], "scale 3 mm/unit (manifest scale_to_mm)");
+    EXPECT_NE(r.err.find("duck_001/Duck.glb: manifest scale_to_mm (100 mm/unit) contradicts the "
+                         "unit the file declares, m (glTF: metres by specification); using 100 "
+                         "mm/unit\n"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST(Cli, InfoOnABrokenMeshNamesTheFile) {
     std::string dir = make_temp_dir("cli_broken");
     write_text(dir + "/empty.obj", "");

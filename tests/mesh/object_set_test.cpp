@@ -55,21 +55,26 @@ TEST(ObjectSet, ReadsAManifest) {
     EXPECT_EQ(a.category, "bottle");
     EXPECT_EQ(a.mesh, "meshes/bottle_001/fuze.obj");
     EXPECT_EQ(a.scale_to_mm, 1000.0);
+    EXPECT_EQ(a.scale_source, "manifest unit");
     EXPECT_TRUE(std::filesystem::equivalent(a.mesh_path, dir.file("meshes/bottle_001/fuze.obj")));
     EXPECT_EQ(set.objects[1].category, "mug");  // the name up to its last '_'
     EXPECT_EQ(set.objects[1].scale_to_mm, 10.0);
     EXPECT_EQ(set.objects[2].category, "thing");
     EXPECT_EQ(set.objects[2].scale_to_mm, 2.5);
+    EXPECT_EQ(set.objects[2].scale_source, "manifest scale_to_mm");
+    EXPECT_EQ(set.objects[2].unit_request().mm_per_unit, 2.5);
     EXPECT_TRUE(std::filesystem::equivalent(set.objects[2].mesh_path, dir.file("scan.stl")));
 }
 
-TEST(ObjectSet, DefaultUnitIsMillimetres) {
+// Without unit or scale_to_mm the entry gives none: the file's declared unit applies, or mm.
+TEST(ObjectSet, WithoutAUnitTheFileDecides) {
     TempDir dir;
     dir.write("a.obj", kTriangleObj);
     const ObjectSet set = read_object_set_manifest(
         dir.write("set.json", R"({"objects": [{"name": "a_1", "mesh": "a.obj"}]})"));
     ASSERT_EQ(set.objects.size(), 1u);
-    EXPECT_EQ(set.objects[0].scale_to_mm, 1.0);
+    EXPECT_FALSE(set.objects[0].scale_to_mm.has_value());
+    EXPECT_FALSE(set.objects[0].unit_request().mm_per_unit.has_value());
 }
 
 // Each bad manifest must fail naming the manifest and the offending thing.
@@ -184,7 +189,7 @@ TEST(ObjectSet, DiscoversAnOmniObject3DTree) {
     TempDir dir;
     make_tree(dir);
     LogCapture log;
-    const ObjectSet set = discover_object_tree(dir.file("root"), 10.0);
+    const ObjectSet set = discover_object_tree(dir.file("root"), {10.0, "--unit cm"});
     ASSERT_EQ(set.objects.size(), 4u);
     const std::vector<std::pair<std::string, std::string>> expected = {{"apple", "apple_001"},
                                                                        {"bottle", "bottle_001"},
@@ -194,6 +199,7 @@ TEST(ObjectSet, DiscoversAnOmniObject3DTree) {
         EXPECT_EQ(set.objects[i].category, expected[i].first);
         EXPECT_EQ(set.objects[i].name, expected[i].second);
         EXPECT_EQ(set.objects[i].scale_to_mm, 10.0);
+        EXPECT_EQ(set.objects[i].scale_source, "--unit cm");
         EXPECT_TRUE(std::filesystem::is_regular_file(set.objects[i].mesh_path));
     }
     EXPECT_EQ(set.objects[0].mesh, "apple/apple_001/a.obj");
@@ -219,7 +225,7 @@ TEST(ObjectSet, TreeWithoutMeshesIsAnError) {
     std::filesystem::create_directories(dir.file("empty"));
     EXPECT_THROW(discover_object_tree(dir.file("empty")), Error);
     EXPECT_THROW(discover_object_tree(dir.write("file.obj", kTriangleObj)), Error);
-    EXPECT_THROW(discover_object_tree(dir.file("root"), -1.0), Error);
+    EXPECT_THROW(discover_object_tree(dir.file("root"), {-1.0, "--scale-to-mm"}), Error);
 }
 
 TEST(ObjectSet, DuplicateNamesAcrossCategoriesAreAnError) {
@@ -239,7 +245,9 @@ TEST(ObjectSet, OpenPicksManifestOrDiscovery) {
     make_tree(dir);
     LogCapture log;  // mug_003 has no mesh
     // A folder without objectset.json: discovery.
-    EXPECT_EQ(open_object_set(dir.file("root")).objects.size(), 4u);
+    const ObjectSet discovered = open_object_set(dir.file("root"));
+    EXPECT_EQ(discovered.objects.size(), 4u);
+    EXPECT_FALSE(discovered.objects[0].scale_to_mm.has_value());
     // A folder with one: the manifest, even though discovery would find more.
     dir.write("root/objectset.json",
               R"({"objects": [{"name": "only", "mesh": "mug/mug_001/a.stl", "unit": "cm"}]})");

@@ -29,6 +29,15 @@ Json vec_json(const Vec3& v) {
     return Json::array({v.x(), v.y(), v.z()});
 }
 
+// Declared: what the file says (null where it says nothing); the rest: what was used.
+Json unit_json(const UnitChoice& u) {
+    const bool declared = u.declared.mm_per_unit > 0;
+    return {{"mm_per_unit", u.mm_per_unit},
+            {"description", u.description()},
+            {"declared_mm_per_unit", declared ? Json(u.declared.mm_per_unit) : Json(nullptr)},
+            {"declared", u.declared.source}};
+}
+
 Json summary_json(const ObjectSummary& s) {
     return {{"name", s.name},
             {"category", s.category},
@@ -38,35 +47,39 @@ Json summary_json(const ObjectSummary& s) {
             {"textured", s.textured},
             {"bbox_min_mm", vec_json(s.bbox_min_mm)},
             {"bbox_size_mm", vec_json(s.bbox_size_mm)},
-            {"diameter_mm", s.diameter_mm}};
+            {"diameter_mm", s.diameter_mm},
+            {"unit", unit_json(s.unit)}};
 }
 
 void print_object_table(const std::vector<ObjectSummary>& objects) {
-    std::printf("%-24s %-16s %10s %10s %8s %26s %12s\n", "name", "category", "vertices",
-                "triangles", "textured", "size x×y×z (mm)", "diameter");
+    std::printf("%-24s %-16s %10s %10s %8s %26s %12s  %s\n", "name", "category", "vertices",
+                "triangles", "textured", "size x×y×z (mm)", "diameter", "unit");
     for (const ObjectSummary& s : objects) {
         char size[64];
         std::snprintf(size, sizeof size, "%.1f × %.1f × %.1f", s.bbox_size_mm.x(),
                       s.bbox_size_mm.y(), s.bbox_size_mm.z());
-        std::printf("%-24s %-16s %10zu %10zu %8s %26s %12.1f\n", s.name.c_str(), s.category.c_str(),
-                    s.vertices, s.triangles, s.textured ? "yes" : "no", size, s.diameter_mm);
+        std::printf("%-24s %-16s %10zu %10zu %8s %26s %12.1f  %s\n", s.name.c_str(),
+                    s.category.c_str(), s.vertices, s.triangles, s.textured ? "yes" : "no", size,
+                    s.diameter_mm, s.unit.description().c_str());
     }
 }
 
 // Objects of a mesh file, manifest or tree; errors of single objects are reported and counted.
 int info_objects(const InfoOptions& opt) {
-    const double scale_to_mm = opt.unit.empty() ? 1.0 : unit_scale_to_mm(opt.unit);
+    UnitRequest unit;
+    if (!opt.unit.empty()) unit = {unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
     ObjectSet set;
     if (fs::is_regular_file(opt.path) && is_mesh_file(opt.path)) {
         ObjectEntry entry;
         entry.name = fs::path(opt.path).stem().string();
         entry.mesh = opt.path;
         entry.mesh_path = opt.path;
-        entry.scale_to_mm = scale_to_mm;
+        entry.scale_to_mm = unit.mm_per_unit;
+        entry.scale_source = unit.source;
         set.source = opt.path;
         set.objects.push_back(entry);
     } else {
-        set = open_object_set(opt.path, scale_to_mm);
+        set = open_object_set(opt.path, unit);
     }
 
     std::vector<ObjectSummary> summaries;
@@ -168,7 +181,10 @@ void add_info_command(CLI::App& app, Action* action) {
     cmd->add_option("path", opt->path, "mesh file, objectset.json, object tree or dataset")
         ->required();
     cmd->add_flag("--json", opt->json, "print JSON instead of a table");
-    cmd->add_option("--unit", opt->unit, "unit of a bare mesh or tree (default mm)")
+    cmd->add_option("--unit", opt->unit,
+                    "unit of a bare mesh or tree; overrides the unit a file declares (glTF, "
+                    "COLLADA, FBX, AMF), with a warning where they differ (default: the file's "
+                    "unit, else mm)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));
     cmd->callback([opt, action] {
         *action = [opt] {

@@ -223,9 +223,10 @@ void write_one_frame_dataset(const DatasetLayout& layout, const std::string& sce
 int render_frame_command(const FrameOptions& opt) {
     const auto start_all = Clock::now();
     validate(opt);
-    const double scale_to_mm = opt.scale_to_mm > 0 ? opt.scale_to_mm
-                               : opt.unit.empty()  ? 1.0
-                                                   : unit_scale_to_mm(opt.unit);
+    const UnitRequest unit = opt.scale_to_mm > 0 ? UnitRequest{opt.scale_to_mm, "--scale-to-mm"}
+                             : opt.unit.empty()
+                                 ? UnitRequest{}
+                                 : UnitRequest{unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
     const std::string name = opt.name.empty() ? object_name(opt.object) : opt.name;
     DatasetLayout layout;
     layout.root = opt.out;
@@ -235,7 +236,7 @@ int render_frame_command(const FrameOptions& opt) {
     check_output_folder(root, scene, opt.force);
 
     auto start = Clock::now();
-    Model model = canonicalize(load_mesh(opt.object), scale_to_mm);
+    Model model = load_model(opt.object, unit);
     model.info.obj_id = kObjId;
     model.info.name = name;
     model.info.category = opt.category.empty() ? category_of(name) : opt.category;
@@ -332,8 +333,9 @@ void add_render_command(CLI::App& app, Action* action) {
         ->required();
     frame->add_option("--out", opt->out, "output folder (refused if it holds anything else)")
         ->required();
-    CLI::Option* unit =
-        frame->add_option("--unit", opt->unit, "unit of the mesh: mm, cm or m (default mm)");
+    CLI::Option* unit = frame->add_option(
+        "--unit", opt->unit,
+        "unit of the mesh: mm, cm or m (default: the unit the file declares, else mm)");
     frame->add_option("--scale-to-mm", opt->scale_to_mm, "millimetres per mesh unit")
         ->excludes(unit);
     frame->add_option("--name", opt->name, "object name (default: the mesh file's stem)");

@@ -106,6 +106,7 @@ ObjectEntry read_entry(const Json& item, std::size_t i, const fs::path& root,
         const std::string unit = string_field("unit", true);
         try {
             entry.scale_to_mm = unit_scale_to_mm(unit);
+            entry.scale_source = "manifest unit";
         } catch (const Error& e) {
             fail(e.reason());
         }
@@ -113,7 +114,8 @@ ObjectEntry read_entry(const Json& item, std::size_t i, const fs::path& root,
         const Json& v = item.at("scale_to_mm");
         if (!v.is_number()) fail("\"scale_to_mm\" must be a number, not " + describe_json_type(v));
         entry.scale_to_mm = v.get<double>();
-        if (!std::isfinite(entry.scale_to_mm) || !(entry.scale_to_mm > 0))
+        entry.scale_source = "manifest scale_to_mm";
+        if (!std::isfinite(*entry.scale_to_mm) || !(*entry.scale_to_mm > 0))
             fail("\"scale_to_mm\" must be a positive number, not " + v.dump());
     }
 
@@ -215,8 +217,8 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
     return set;
 }
 
-ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
-    check_scale(scale_to_mm, root);
+ObjectSet discover_object_tree(const std::string& root, const UnitRequest& unit) {
+    if (unit.mm_per_unit) check_scale(*unit.mm_per_unit, root);
     std::error_code ec;
     if (!fs::is_directory(root, ec)) throw Error(root, "not a folder");
 
@@ -249,7 +251,8 @@ ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
             entry.category = category.filename().string();
             entry.mesh = (fs::path(entry.category) / entry.name / best).generic_string();
             entry.mesh_path = (object / best).string();
-            entry.scale_to_mm = scale_to_mm;
+            entry.scale_to_mm = unit.mm_per_unit;
+            entry.scale_source = unit.source;
             set.objects.push_back(std::move(entry));
         }
     }
@@ -268,14 +271,14 @@ ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
     return set;
 }
 
-ObjectSet open_object_set(const std::string& path, double scale_to_mm) {
+ObjectSet open_object_set(const std::string& path, const UnitRequest& unit) {
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (ec || !fs::exists(status)) throw Error(path, "object set not found");
     if (fs::is_regular_file(status)) return read_object_set_manifest(path);
     const fs::path manifest = fs::path(path) / "objectset.json";
     if (fs::is_regular_file(manifest, ec)) return read_object_set_manifest(manifest.string());
-    return discover_object_tree(path, scale_to_mm);
+    return discover_object_tree(path, unit);
 }
 
 }  // namespace ov9d

@@ -1,8 +1,11 @@
 // Object sets: which meshes make a dataset, with their names, categories and units.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "ov9d/mesh/mesh_unit.h"
 
 namespace ov9d {
 
@@ -11,7 +14,12 @@ struct ObjectEntry {
     std::string category;   // e.g. "bottle"
     std::string mesh;       // path as written in the manifest (relative to it) or found
     std::string mesh_path;  // resolved path to open
-    double scale_to_mm = 1.0;
+    // Given by the manifest (unit or scale_to_mm) or a tree's --unit; empty: the file's own unit,
+    // or millimetres for a file that declares none.
+    std::optional<double> scale_to_mm;
+    std::string scale_source;  // "manifest unit", "manifest scale_to_mm", "--unit m"
+
+    UnitRequest unit_request() const { return {scale_to_mm, scale_source}; }
 };
 
 struct ObjectSet {
@@ -25,18 +33,20 @@ double unit_scale_to_mm(const std::string& unit);
 // Reads an `objectset.json` manifest:
 //   {"objects": [{"name": "bottle_001", "category": "bottle", "mesh": "bottle_001/fuze.obj",
 //                 "unit": "m"}, ...]}
-// `unit` is mm, cm or m (default mm), or `scale_to_mm` gives the factor. Mesh paths are relative
+// `unit` is mm, cm or m, or `scale_to_mm` gives the factor; without either, the unit the mesh
+// file declares (glTF, COLLADA, FBX, AMF) or else millimetres. Mesh paths are relative
 // to the manifest and must stay inside its folder. Duplicate names, missing meshes, unknown units
 // and unknown keys throw ov9d::Error. `category` defaults to the name up to its last '_'.
 ObjectSet read_object_set_manifest(const std::string& manifest_path);
 
 // Discovers an OmniObject3D-style tree `<root>/<category>/<object_id>/…/<mesh file>` (e.g.
-// raw_scans/bottle/bottle_001/Scan/Scan.obj), in millimetres unless `scale_to_mm` says otherwise.
-ObjectSet discover_object_tree(const std::string& root, double scale_to_mm = 1.0);
+// raw_scans/bottle/bottle_001/Scan/Scan.obj), in `unit` if given, else each file's own unit (mm
+// for files that declare none).
+ObjectSet discover_object_tree(const std::string& root, const UnitRequest& unit = {});
 
-// A manifest file, a folder holding objectset.json, or a tree to discover. `scale_to_mm` applies
-// to a discovered tree only; a manifest gives each object's unit itself.
-ObjectSet open_object_set(const std::string& path, double scale_to_mm = 1.0);
+// A manifest file, a folder holding objectset.json, or a tree to discover. `unit` applies to a
+// discovered tree only; a manifest gives each object's unit itself.
+ObjectSet open_object_set(const std::string& path, const UnitRequest& unit = {});
 
 // Mesh file extensions ov9d loads (lower case, with the dot).
 bool is_mesh_file(const std::string& path);

@@ -6,7 +6,7 @@
 namespace ov9d {
 
 ObjectSummary summarize_object(const ObjectEntry& entry) {
-    Model model = canonicalize(load_mesh(entry.mesh_path), entry.scale_to_mm);
+    Model model = load_model(entry.mesh_path, entry.unit_request());
     ObjectSummary s;
     s.name = entry.name;
     s.category = entry.category;
@@ -17,6 +17,7 @@ ObjectSummary summarize_object(const ObjectEntry& entry) {
     s.bbox_min_mm = model.info.bbox_min_mm;
     s.bbox_size_mm = model.info.bbox_size_mm;
     s.diameter_mm = model.info.diameter_mm;
+    s.unit = model.unit;
     return s;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ov9d/core/transform.h"
+#include "ov9d/mesh/mesh_unit.h"
 #include "ov9d/mesh/object_set.h"
 
 namespace ov9d {
@@ -18,6 +19,7 @@ struct ObjectSummary {
     Vec3 bbox_min_mm = Vec3::Zero();  // canonical: model frame, origin at the bbox centre
     Vec3 bbox_size_mm = Vec3::Zero();
     double diameter_mm = 0.0;
+    UnitChoice unit;  // the scale the mesh was read in, and why
 };
 
 // Loads and canonicalises the entry's mesh; throws ov9d::Error if it cannot.

@@ -389,7 +389,7 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
         auto start = Clock::now();
         Model model;
         try {
-            model = canonicalize(load_mesh(entry.mesh_path), entry.scale_to_mm);
+            model = load_model(entry.mesh_path, entry.unit_request());
             if (!(model.info.diagonal_mm() > 0))
                 throw Error(entry.mesh_path, "has a degenerate (zero-size) bounding box");
             // The farthest surface a camera can see must fit the depth PNG's 16 bits.
@@ -417,7 +417,7 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
             {"name", entry.name},
             {"category", entry.category},
             {"mesh", entry.mesh},
-            {"scale_to_mm", entry.scale_to_mm},
+            {"scale_to_mm", model.unit.mm_per_unit},
             {"symmetry_class", symmetry_class_name(model.info.symmetry_class())}};
         const Json previous = read_object_record(layout, obj_id);
         if (!previous.is_null() && previous != objects_entry) {
