@@ -18,10 +18,10 @@ void stage(const char* name, double seconds, const std::string& detail = "") {
 
 int render_frame_command(const FrameDatasetJob& job) {
     const FrameDatasetReport r = render_frame_dataset(job);
-    char detail[160];
-    std::snprintf(detail, sizeof detail, "%s: %d vertices, %d triangles, %.1f × %.1f × %.1f mm",
+    char detail[256];
+    std::snprintf(detail, sizeof detail, "%s: %d vertices, %d triangles, %.1f × %.1f × %.1f mm, %s",
                   r.name.c_str(), r.vertices, r.triangles, r.size_mm.x(), r.size_mm.y(),
-                  r.size_mm.z());
+                  r.size_mm.z(), r.unit.c_str());
     stage("load", r.load_s, detail);
     stage("bvh", r.bvh_s);
     stage("gt", r.gt_s);
@@ -71,7 +71,9 @@ void add_render_command(CLI::App& app, Action* action) {
     frame->add_option("--out", opt->out, "output folder (refused if it holds anything else)")
         ->required();
     CLI::Option* unit =
-        frame->add_option("--unit", opt->unit, "unit of the mesh: mm, cm or m (default mm)");
+        frame->add_option("--unit", opt->unit,
+                          "unit of the mesh: mm, cm or m (default: the unit the file declares, "
+                          "else mm)");
     frame->add_option("--scale-to-mm", opt->scale_to_mm, "millimetres per mesh unit")
         ->excludes(unit);
     frame->add_option("--name", opt->name, "object name (default: the mesh file's stem)");

@@ -144,10 +144,11 @@ void write_frame_preview(const std::string& path, const FrameImages& images) {
 }
 
 Model load_frame_object(const FrameDatasetJob& job, const std::string& name) {
-    const double scale_to_mm = job.scale_to_mm > 0 ? job.scale_to_mm
-                               : job.unit.empty()  ? 1.0
-                                                   : unit_scale_to_mm(job.unit);
-    Model model = canonicalize(load_mesh(job.mesh), scale_to_mm);
+    const UnitRequest unit = job.scale_to_mm > 0 ? UnitRequest{job.scale_to_mm, "--scale-to-mm"}
+                             : job.unit.empty()
+                                 ? UnitRequest{}
+                                 : UnitRequest{unit_scale_to_mm(job.unit), "--unit " + job.unit};
+    Model model = load_model(job.mesh, unit);
     model.info.obj_id = kObjId;
     model.info.name = name;
     model.info.category = job.category.empty() ? category_of_object_name(name) : job.category;
@@ -189,6 +190,7 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     report.vertices = int(model.mesh.positions.size());
     report.triangles = int(model.mesh.triangles.size());
     report.size_mm = model.info.bbox_size_mm;
+    report.unit = model.unit.description();
     report.load_s = seconds_since(start);
 
     start = SteadyClock::now();

@@ -104,7 +104,7 @@ RecipeAssets load_assets(const SingleRecipe& recipe) {
 // broken.
 Model load_object(const ObjectPlan& plan, const SingleDatasetJob& job) {
     const ObjectEntry& entry = *plan.entry;
-    Model model = canonicalize(load_mesh(entry.mesh_path), entry.scale_to_mm);
+    Model model = load_model(entry.mesh_path, entry.unit_request());
     if (!(model.info.diagonal_mm() > 0))
         throw Error(entry.mesh_path, "has a degenerate (zero-size) bounding box");
     model.info.obj_id = plan.obj_id;
@@ -115,12 +115,12 @@ Model load_object(const ObjectPlan& plan, const SingleDatasetJob& job) {
     return model;
 }
 
-Json objects_entry(const ObjectEntry& entry, const ObjectInfo& info) {
+Json objects_entry(const ObjectEntry& entry, const Model& model) {
     return {{"name", entry.name},
             {"category", entry.category},
             {"mesh", entry.mesh},
-            {"scale_to_mm", entry.scale_to_mm},
-            {"symmetry_class", symmetry_class_name(info.symmetry_class())}};
+            {"scale_to_mm", model.unit.mm_per_unit},  // the file's own unit, or the one given
+            {"symmetry_class", symmetry_class_name(model.info.symmetry_class())}};
 }
 
 struct StageClock {
@@ -196,7 +196,7 @@ void render_object(const ObjectPlan& plan, RunContext* run, SingleDatasetReport*
         run->progress.advance(pending.size());
         return;
     }
-    session.register_object(model, objects_entry(*plan.entry, model.info), split, plan.scenes);
+    session.register_object(model, objects_entry(*plan.entry, model), split, plan.scenes);
     const ShapeBvh shape(run->device, model.mesh);
     run->clock.add(&StageSeconds::load, seconds_since(start));
     report->objects_loaded++;

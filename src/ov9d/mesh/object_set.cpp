@@ -85,14 +85,16 @@ ObjectEntry read_entry(JsonReader& f, const fs::path& root) {
         const std::string unit = plain_string(f, "unit", true);
         try {
             entry.scale_to_mm = unit_scale_to_mm(unit);
+            entry.scale_source = "manifest unit";
         } catch (const Error& e) {
             f.fail("unit", e.reason());
         }
     } else if (has_scale) {
-        entry.scale_to_mm = f.number("scale_to_mm");
-        if (!(entry.scale_to_mm > 0))
-            f.fail("scale_to_mm", "must be a positive number, not " +
-                                      python_float_repr(entry.scale_to_mm));
+        const double scale = f.number("scale_to_mm");
+        if (!(scale > 0))
+            f.fail("scale_to_mm", "must be a positive number, not " + python_float_repr(scale));
+        entry.scale_to_mm = scale;
+        entry.scale_source = "manifest scale_to_mm";
     }
 
     entry.mesh = plain_string(f, "mesh", true);
@@ -199,8 +201,8 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
     return set;
 }
 
-ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
-    check_scale(scale_to_mm, root);
+ObjectSet discover_object_tree(const std::string& root, const UnitRequest& unit) {
+    if (unit.mm_per_unit) check_scale(*unit.mm_per_unit, root);
     std::error_code ec;
     if (!fs::is_directory(root, ec)) throw Error(root, "not a folder");
 
@@ -233,7 +235,8 @@ ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
             entry.category = category.filename().string();
             entry.mesh = (fs::path(entry.category) / entry.name / best).generic_string();
             entry.mesh_path = (object / best).string();
-            entry.scale_to_mm = scale_to_mm;
+            entry.scale_to_mm = unit.mm_per_unit;
+            entry.scale_source = unit.source;
             set.objects.push_back(std::move(entry));
         }
     }
@@ -252,14 +255,14 @@ ObjectSet discover_object_tree(const std::string& root, double scale_to_mm) {
     return set;
 }
 
-ObjectSet open_object_set(const std::string& path, double scale_to_mm) {
+ObjectSet open_object_set(const std::string& path, const UnitRequest& unit) {
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (ec || !fs::exists(status)) throw Error(path, "object set not found");
     if (fs::is_regular_file(status)) return read_object_set_manifest(path);
     const fs::path manifest = fs::path(path) / "objectset.json";
     if (fs::is_regular_file(manifest, ec)) return read_object_set_manifest(manifest.string());
-    return discover_object_tree(path, scale_to_mm);
+    return discover_object_tree(path, unit);
 }
 
 }  // namespace ov9d
