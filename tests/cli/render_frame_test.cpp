@@ -449,11 +449,12 @@ namespace {
 TEST(RenderFrameCli, AFiveMetreObjectGetsALargerDepthScaleNotClampedDepth) {
     const std::string out = make_temp_dir("frame_truck") + "/truck";
     const std::string truck = std::string(OV9D_TEST_DATA) + "/meshes/CesiumMilkTruck.glb";
-    CliResult r = run_ov9d("render frame --object " + quoted(truck) +
-                           " --unit m --out " + quoted(out) + " --spp 1 --width 160 --height 120");
+    CliResult r = run_ov9d("render frame --object " + quoted(truck) + " --unit m --out " +
+                           quoted(out) + " --spp 1 --width 160 --height 120");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("clamped"), std::string::npos) << r.err;
-    const SceneCamera camera = read_scene_camera(out + "/train/cesiummilktruck_000/scene_camera.json").at(0);
+    const SceneCamera camera =
+        read_scene_camera(out + "/train/cesiummilktruck_000/scene_camera.json").at(0);
     const double diag = read_models_info(out + "/models/models_info.json").at(1).diagonal_mm();
     ASSERT_GT(diag, 4000);  // the truck really is metres long
     // The farthest surface is within half a diagonal beyond the centre: 0.1 cannot hold it.

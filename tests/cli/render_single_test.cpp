@@ -517,6 +517,37 @@ TEST(RenderSingle, ABrokenMeshIsSkippedOrWithStrictStopsTheRun) {
     EXPECT_FALSE(fs::exists(ws.path("strict") + "/train/teapot_001_000"));
 }
 
+// A 5 m truck in metres (glTF says so), seen from up to 5.5 diagonals: once refused because its
+// depth would clamp at depth_scale 0.1, now each such frame records a larger depth_scale, and
+// the dataset passes `ov9d check`, NOCS against depth included.
+TEST(RenderSingle, AFarObjectGetsALargerDepthScaleInsteadOfBeingRefused) {
+    Workspace ws("rs_truck");
+    const std::string set = ws.path("set");
+    fs::create_directories(set + "/truck_001");
+    fs::copy_file(std::string(OV9D_TEST_DATA) + "/meshes/CesiumMilkTruck.glb",
+                  set + "/truck_001/truck.glb");
+    write_text(set + "/objectset.json", R"({"objects": [
+  {"name": "truck_001", "category": "truck", "mesh": "truck_001/truck.glb"}]})");
+    const std::string recipe = ws.recipe("tiny.json", kTinyRecipe);
+    const std::string out = ws.path("out");
+    const CliResult r = run_ov9d_argv(single_args(recipe, out, {}, set));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "1 objects, 1 scenes, 4 frames (4 rendered")) << r.out;
+    EXPECT_TRUE(contains(r.out, "4 frames with a depth_scale above the recipe's 0.1")) << r.out;
+    const SceneCameras cameras = read_scene_camera(out + "/train/truck_001_000/scene_camera.json");
+    ASSERT_EQ(cameras.size(), 4u);
+    for (const auto& [im, camera] : cameras) {
+        EXPECT_GT(camera.depth_scale, 0.1) << im;
+        const DepthImage depth =
+            read_depth_png(out + "/train/truck_001_000/depth/" + im_name(im) + ".png");
+        EXPECT_EQ(std::count(depth.pixels.begin(), depth.pixels.end(), 65535), 0) << im;
+    }
+    EXPECT_EQ(read_json(out + "/camera.json")["depth_scale"], 0.1);  // the recipe's, as before
+    const CliResult check = run_ov9d_argv({"check", out});
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+    EXPECT_TRUE(contains(check.out, " 0 errors")) << check.out;
+}
+
 TEST(RenderSingle, AFolderAnotherRecipeMadeIsRefusedUnlessForced) {
     Workspace ws("rs_other_recipe");
     const std::string a = ws.recipe("a.json", kTinyRecipe);

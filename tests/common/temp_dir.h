@@ -13,7 +13,8 @@ namespace ov9d::test {
 class TempDir {
   public:
     TempDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "ov9d_test_XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "ov9d_test_XXXXXX").string();
         if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
         path_ = pattern;
     }

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "../cli/run_cli.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/image_file.h"
 #include "ov9d/io/nocs_image.h"
 #include "ov9d/io/npy.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d::test {
 namespace {

@@ -1,5 +1,5 @@
-// Back-projection of an instance's pixels: pixel centres at their depth (docs/conventions.md's pixel
-// convention), only where mask, depth and NOCS all are, and sizes that disagree refused.
+// Back-projection of an instance's pixels: pixel centres at their depth (docs/conventions.md's
+// pixel convention), only where mask, depth and NOCS all are, and sizes that disagree refused.
 #include <gtest/gtest.h>
 
 #include <cmath>

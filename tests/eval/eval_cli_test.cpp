@@ -8,14 +8,14 @@
 #include <sstream>
 
 #include "../cli/run_cli.h"
-#include "ov9d/io/nocs_source.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/pose_overlay.h"
 #include "ov9d/eval/symmetry_model.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
 #include "ov9d/io/image_file.h"
+#include "ov9d/io/nocs_source.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d::test {
 namespace {

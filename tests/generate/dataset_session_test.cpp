@@ -70,8 +70,9 @@ TEST(DatasetSession, ClaimsNewEmptyAndOwnFoldersAndRefusesOthers) {
 
     // Another recipe: refused, naming the key that differs.
     EXPECT_EQ(error_of([&] { DatasetSession(layout_at(root), identity(16), false); }),
-              root + ": was rendered with a recipe that differs in: spp; choose another --out, "
-                     "or pass --force to render every frame again");
+              root +
+                  ": was rendered with a recipe that differs in: spp; choose another --out, "
+                  "or pass --force to render every frame again");
     // Another command.
     EXPECT_NE(error_of([&] {
                   DatasetSession(layout_at(root), Json{{"command", "render frame"}}, false);
@@ -81,8 +82,9 @@ TEST(DatasetSession, ClaimsNewEmptyAndOwnFoldersAndRefusesOthers) {
     const std::string theirs = dir.write("theirs/notes.txt", "mine");
     const std::string theirs_root = fs::path(theirs).parent_path().string();
     EXPECT_EQ(error_of([&] { DatasetSession::check(layout_at(theirs_root), identity(64), false); }),
-              theirs_root + ": is not empty and is not an ov9d render single output; choose "
-                            "another --out or pass --force");
+              theirs_root +
+                  ": is not empty and is not an ov9d render single output; choose "
+                  "another --out or pass --force");
     EXPECT_FALSE(fs::exists(theirs_root + "/.ov9d"));
     EXPECT_EQ(error_of([&] { DatasetSession::check(layout_at(theirs), identity(64), false); }),
               theirs + ": exists and is not a folder");
@@ -127,7 +129,8 @@ TEST(DatasetSession, DepthScaleGrowsOnlyWhenTheFarthestDepthWouldClamp) {
     s.write_frame({"train", "s", 0}, tiny_frame(near), camera, 0.1, {{&info, RigidTransform{}}});
     s.write_frame({"train", "s", 1}, tiny_frame(far), camera, 0.1, {{&info, RigidTransform{}}});
     s.write_scene("train", "s");
-    const SceneCameras cameras = read_scene_camera(layout.scene_file("train", "s", "scene_camera.json"));
+    const SceneCameras cameras =
+        read_scene_camera(layout.scene_file("train", "s", "scene_camera.json"));
     EXPECT_EQ(cameras.at(0).depth_scale, 0.1);
     EXPECT_EQ(cameras.at(1).depth_scale, 0.5);
     const DepthImage png = read_depth_png(layout.depth_path("train", "s", 1));

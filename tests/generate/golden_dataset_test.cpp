@@ -39,14 +39,13 @@ void expect_same_files(const std::string& want_file, const std::string& got_file
         else
             EXPECT_EQ(it->second, digest) << path << " has other bytes";
     }
-    for (const auto& [path, digest] : got)
-        EXPECT_TRUE(want.count(path)) << path << " is new";
+    for (const auto& [path, digest] : got) EXPECT_TRUE(want.count(path)) << path << " is new";
 }
 
 TEST(GoldenDatasets, SameCommandsGiveTheRecordedBytes) {
     const std::string out = make_temp_dir("golden");
-    const std::string cmd = "'" + kGolden + "/make_golden.sh' '" + OV9D_CLI + "' '" + out +
-                            "' >'" + out + "/log' 2>&1";
+    const std::string cmd =
+        "'" + kGolden + "/make_golden.sh' '" + OV9D_CLI + "' '" + out + "' >'" + out + "/log' 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     expect_same_files(kGolden + "/render_single.sha256", out + "/render_single.sha256");
     expect_same_files(kGolden + "/render_frame.sha256", out + "/render_frame.sha256");

@@ -68,8 +68,8 @@ TEST(JsonReader, ErrorsNameTheFileAndTheKeyPath) {
 }
 
 TEST(JsonReader, UnknownKeyIsAnErrorWithItsPathAndTheLikelyKey) {
-    const Json json = parse_json(R"({"views": 3, "lights": {"cont": [1, 2], "type": "rect"}})",
-                                 "recipe.json");
+    const Json json =
+        parse_json(R"({"views": 3, "lights": {"cont": [1, 2], "type": "rect"}})", "recipe.json");
     JsonReader r(json, "recipe.json", UnknownKeys::Error, "", "see scenes/README.md");
     r.integer("views", 1);
     JsonReader lights = r.child("lights");
@@ -84,8 +84,8 @@ TEST(JsonReader, UnknownKeyIsAnErrorWithItsPathAndTheLikelyKey) {
     o.integer("views", 1);
     EXPECT_EQ(error_of([&] { o.finish(); }), "r.json: unknown key 'zzzzzzzz'");
     // Keys of array elements carry their index.
-    const Json set = parse_json(R"({"objects": [{"name": "a"}, {"name": "b", "colour": 1}]})",
-                                "objectset.json");
+    const Json set =
+        parse_json(R"({"objects": [{"name": "a"}, {"name": "b", "colour": 1}]})", "objectset.json");
     JsonReader s(set, "objectset.json");
     for (JsonReader& e : s.elements("objects")) e.string("name");
     EXPECT_EQ(error_of([&] { s.finish(); }), "objectset.json: unknown key 'objects[1].colour'");

@@ -150,13 +150,14 @@ TEST(ObjectSet, ManifestErrors) {
 TEST(ObjectSet, SymlinkOutOfTheFolderIsRejected) {
     TempDir dir, outside;
     outside.write("secret.obj", kTriangleObj);
-    std::filesystem::create_directory_symlink(outside.path(), std::filesystem::path(dir.path()) / "link");
+    std::filesystem::create_directory_symlink(outside.path(),
+                                              std::filesystem::path(dir.path()) / "link");
     expect_manifest_error(dir, R"({"objects": [{"name": "a_1", "mesh": "link/secret.obj"}]})",
                           {"link/secret.obj", "leaves"});
     // A link that stays inside is fine.
     dir.write("real/c.obj", kTriangleObj);
     std::filesystem::create_directory_symlink(std::filesystem::path(dir.path()) / "real",
-                                             std::filesystem::path(dir.path()) / "alias");
+                                              std::filesystem::path(dir.path()) / "alias");
     const ObjectSet set = read_object_set_manifest(
         dir.write("objectset.json", R"({"objects": [{"name": "c_1", "mesh": "alias/c.obj"}]})"));
     EXPECT_EQ(set.objects.size(), 1u);
@@ -279,8 +280,8 @@ TEST(ObjectSet, CategoryIsTheNameWithoutItsTrailingNumber) {
     // A manifest entry without a category gets the same.
     TempDir dir;
     dir.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    const ObjectSet set = read_object_set_manifest(dir.write(
-        "set.json", R"({"objects": [{"name": "coffee_mug", "mesh": "a.obj"},
+    const ObjectSet set = read_object_set_manifest(
+        dir.write("set.json", R"({"objects": [{"name": "coffee_mug", "mesh": "a.obj"},
                                     {"name": "toy_truck_012", "mesh": "a.obj"}]})"));
     EXPECT_EQ(set.objects[0].category, "coffee_mug");
     EXPECT_EQ(set.objects[1].category, "toy_truck");

@@ -12,9 +12,9 @@
 
 #include "bench_timing.h"
 #include "ov9d/core/rng.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/evaluate.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d::bench {
 namespace {

@@ -81,9 +81,10 @@ int render_single_command(const SingleOptions& opt) {
             "%.0f%%\n",
             r.frames_rendered / r.wall_s, share(s.load), share(s.gt), share(s.rgb), share(s.write));
     if (r.frames_rescaled > 0)
-        std::printf("  %d frames with a depth_scale above the recipe's %g (see scene_camera.json): "
-                    "their farthest depth would not fit 16 bits\n",
-                    r.frames_rescaled, job.recipe.depth_scale);
+        std::printf(
+            "  %d frames with a depth_scale above the recipe's %g (see scene_camera.json): "
+            "their farthest depth would not fit 16 bits\n",
+            r.frames_rescaled, job.recipe.depth_scale);
     for (const auto& [name, error] : r.broken)
         std::printf("  skipped %s: %s\n", name.c_str(), error.c_str());
     if (!r.contact_sheet.empty()) std::printf("  contact sheet: %s\n", r.contact_sheet.c_str());

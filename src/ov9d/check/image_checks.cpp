@@ -170,8 +170,8 @@ void check_image(const DatasetData& dataset, const SceneData& scene, int im_id,
     }
     if (!scene.color_folder.empty()) {
         const bool gray = scene.color_folder == "gray";
-        const std::string path =
-            find_with_extension(scene, scene.color_folder, im_id, {".png", ".jpg", ".jpeg", ".tif"});
+        const std::string path = find_with_extension(scene, scene.color_folder, im_id,
+                                                     {".png", ".jpg", ".jpeg", ".tif"});
         load(path, im_id, -1, &expected, findings,
              [gray](const std::string& p) { return read_color_extent(p, gray); });
     }

@@ -12,12 +12,12 @@
 #include "ov9d/core/rng.h"
 #include "ov9d/estimate/nocs_corruption.h"
 #include "ov9d/estimate/nocs_fit.h"
-#include "ov9d/io/nocs_source.h"
 #include "ov9d/estimate/observation.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
 #include "ov9d/io/dataset_layout.h"
+#include "ov9d/io/nocs_source.h"
 #include "ov9d/io/objects_json.h"
 
 namespace fs = std::filesystem;

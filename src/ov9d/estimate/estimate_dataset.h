@@ -9,8 +9,8 @@
 #include <string>
 
 #include "ov9d/estimate/pca_fit.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/estimate/ransac_similarity.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "ov9d/core/transform.h"
-#include "ov9d/io/instance_fit.h"
 #include "ov9d/estimate/ransac_similarity.h"
+#include "ov9d/io/instance_fit.h"
 
 namespace ov9d {
 

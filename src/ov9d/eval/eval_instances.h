@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/box_iou.h"
 #include "ov9d/eval/symmetry_model.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d {
 

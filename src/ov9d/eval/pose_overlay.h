@@ -16,8 +16,8 @@ struct OverlayBox {
     float color[3];  // the box's edges; its axes are drawn red, green, blue (x, y, z)
 };
 
-// Projects each box's 12 edges and 3 half-axes through K (docs/conventions.md's pixel convention) and
-// draws them, 2 pixels wide; edges with an end behind the camera are left out.
+// Projects each box's 12 edges and 3 half-axes through K (docs/conventions.md's pixel convention)
+// and draws them, 2 pixels wide; edges with an end behind the camera are left out.
 void draw_boxes(Rgb8Image* image, const Mat3& K, const std::vector<OverlayBox>& boxes);
 
 // NOCS (xyz in [0, 1]) as RGB, black where there is none.

@@ -52,7 +52,8 @@ std::string made_by(const Json& previous, const Json& identity) {
     if (command_of(previous) != command_of(identity)) return "`" + command_of(previous) + "`";
     if (previous.contains("recipe") && previous["recipe"].is_object() &&
         identity.contains("recipe") && identity["recipe"].is_object())
-        return "a recipe that differs in: " + differing_keys(previous["recipe"], identity["recipe"]);
+        return "a recipe that differs in: " +
+               differing_keys(previous["recipe"], identity["recipe"]);
     return "other settings (" + differing_keys(previous, identity) + ")";
 }
 
@@ -109,8 +110,8 @@ void DatasetSession::register_object(const Model& model, const Json& objects_ent
     if (!previous.is_null() && previous != objects_entry) {
         if (!force_)
             throw Error(layout_.object_record_path(obj_id),
-                        "object " + std::to_string(obj_id) + " was rendered as " +
-                            previous.dump() + ", now it is " + objects_entry.dump() +
+                        "object " + std::to_string(obj_id) + " was rendered as " + previous.dump() +
+                            ", now it is " + objects_entry.dump() +
                             "; choose another --out or pass --force");
         for (const std::string& s : scenes)
             remove_tree(fs::path(layout_.state_dir()) / "frames" / split / s);

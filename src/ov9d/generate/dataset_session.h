@@ -77,8 +77,7 @@ class DatasetSession {
                           const std::vector<std::string>& class_list) const;
     // contact_sheet.png from the frames of each row that are done, up to `per_row`, read back
     // from disk (so a resumed run draws the same sheet). Returns its path, "" when nothing shows.
-    std::string write_contact_sheet(const std::vector<ContactSheetSource>& rows,
-                                    int per_row) const;
+    std::string write_contact_sheet(const std::vector<ContactSheetSource>& rows, int per_row) const;
 
   private:
     DatasetLayout layout_;

@@ -116,7 +116,7 @@ void check_same_object(const DatasetLayout& layout, const std::string& name, boo
     const Json previous = read_object_record(layout, kObjId);
     if (previous.is_null() || !previous.contains("name") || previous["name"] == name) return;
     const std::string other = previous["name"].is_string() ? previous["name"].get<std::string>()
-                                                            : previous["name"].dump();
+                                                           : previous["name"].dump();
     throw Error(layout.root, "holds the frame of another object (train/" + other +
                                  "_000); choose another --out or pass --force");
 }
@@ -223,8 +223,8 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     DatasetSession session(layout, identity(), job.force);
     session.register_object(model, objects_entry(job, model.info), "train", {scene});
     const FrameId frame{"train", scene, 0};
-    report.depth_scale =
-        session.write_frame(frame, images, camera, kDepthScale, {{&model.info, camera.cam_from_world}});
+    report.depth_scale = session.write_frame(frame, images, camera, kDepthScale,
+                                             {{&model.info, camera.cam_from_world}});
     session.write_scene("train", scene);
     session.write_root_files(camera_json_of(camera, kDepthScale), {model.info.category});
     write_frame_preview((fs::path(layout.root) / "preview.png").string(), images);

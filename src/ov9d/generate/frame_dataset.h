@@ -33,8 +33,8 @@ struct FrameDatasetReport {
     int width = 0, height = 0;
     int vertices = 0, triangles = 0;
     Vec3 size_mm = Vec3::Zero();
-    std::string unit;  // the unit the mesh was read in, and why ("unit: m (glTF: …)")
-    SceneGtInfo gt_info;  // of the object
+    std::string unit;        // the unit the mesh was read in, and why ("unit: m (glTF: …)")
+    SceneGtInfo gt_info;     // of the object
     double depth_scale = 0;  // the frame's: 0.1, or more when its farthest depth needs it
     double load_s = 0, bvh_s = 0, gt_s = 0, rgb_s = 0, write_s = 0, wall_s = 0;
 };

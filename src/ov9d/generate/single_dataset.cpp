@@ -202,8 +202,8 @@ void render_object(const ObjectPlan& plan, RunContext* run, SingleDatasetReport*
     report->objects_loaded++;
     // After a --force re-render of a changed object, all its views are pending again.
     const std::vector<size_t> todo = pending_frames(session, plan);
-    render_views(run->device, session, run->job, plan, todo, model, shape, run->assets,
-                 &run->clock, &run->progress);
+    render_views(run->device, session, run->job, plan, todo, model, shape, run->assets, &run->clock,
+                 &run->progress);
     report->frames_total += int(plan.frames.size());
     report->frames_rendered += int(todo.size());
     report->frames_reused += int(plan.frames.size() - todo.size());
@@ -245,8 +245,9 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
     report.objects = int(plans.size());
     size_t pending_total = 0;
     for (const ObjectPlan& plan : plans) pending_total += pending_frames(session, plan).size();
-    RunContext run{job, session, assets, EmbreeDevice(), StageClock(),
-                   Progress("render single", pending_total, "frames")};
+    RunContext run{job,          session,
+                   assets,       EmbreeDevice(),
+                   StageClock(), Progress("render single", pending_total, "frames")};
     for (const ObjectPlan& plan : plans) render_object(plan, &run, &report);
     run.progress.finish();
 

@@ -42,7 +42,7 @@ struct SingleDatasetReport {
     std::vector<std::pair<std::string, std::string>> broken;  // name, error: skipped
     int frames_total = 0;  // selected views of the objects that loaded
     int frames_rendered = 0;
-    int frames_reused = 0;  // already done by an earlier run
+    int frames_reused = 0;    // already done by an earlier run
     int frames_rescaled = 0;  // rendered with a depth_scale above the recipe's (far surfaces)
     int scenes = 0;
     StageSeconds seconds;

@@ -287,8 +287,8 @@ void read_symmetries(JsonReader& f, ObjectInfo* info_out) {
             const std::vector<double> m = f.as_numbers((*list)[i], name, 16);
             if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
                 f.fail(name, "has the last row [" + python_float_repr(m[12]) + ", " +
-                                 python_float_repr(m[13]) + ", " + python_float_repr(m[14]) +
-                                 ", " + python_float_repr(m[15]) + "], expected [0, 0, 0, 1]");
+                                 python_float_repr(m[13]) + ", " + python_float_repr(m[14]) + ", " +
+                                 python_float_repr(m[15]) + "], expected [0, 0, 0, 1]");
             RigidTransform T;
             for (int r = 0; r < 3; ++r) {
                 for (int c = 0; c < 3; ++c) T.R(r, c) = m[size_t(4 * r + c)];

@@ -18,7 +18,7 @@ struct DatasetLayout {
     std::string models_dir() const;        // models/
     std::string models_info_json() const;  // models/models_info.json
     std::string models_info_with_symmetry_json() const;  // OO3D-9D's copy, at the root
-    std::string model_path(int obj_id) const;             // models/obj_000001.ply
+    std::string model_path(int obj_id) const;            // models/obj_000001.ply
     std::string contact_sheet_png() const;
 
     // Scenes: <split>/<scene>/, or <scene>/ at the root when split is "".

@@ -20,9 +20,9 @@ struct JsonReader::State {
     std::vector<std::string> keys;  // interned key names
     struct Node {
         const Json* json;
-        int parent;          // index of the enclosing object, −1 for the top
-        std::uint16_t key;   // the key it sits under in its parent (or its array's key)
-        int index;           // its position in that array, −1 when not an element
+        int parent;         // index of the enclosing object, −1 for the top
+        std::uint16_t key;  // the key it sits under in its parent (or its array's key)
+        int index;          // its position in that array, −1 when not an element
         std::vector<std::uint16_t> read;
     };
     std::deque<Node> nodes;
@@ -178,8 +178,8 @@ std::vector<double> JsonReader::as_numbers(const Json& value, const std::string&
         fail(name, "is " + describe_json_type(value) + ", expected an array of " +
                        std::to_string(count) + " numbers");
     if (value.size() != count)
-        fail(name, "has " + std::to_string(value.size()) + " numbers, expected " +
-                       std::to_string(count));
+        fail(name,
+             "has " + std::to_string(value.size()) + " numbers, expected " + std::to_string(count));
     std::vector<double> out(count);
     for (size_t i = 0; i < count; ++i)
         out[i] = as_number(value[i], name + "[" + std::to_string(i) + "]");
@@ -210,8 +210,8 @@ std::vector<int> JsonReader::integers(const std::string& key, size_t count) {
         fail(key, "is " + describe_json_type(value) + ", expected an array of " +
                       std::to_string(count) + " integers");
     if (value.size() != count)
-        fail(key, "has " + std::to_string(value.size()) + " numbers, expected " +
-                      std::to_string(count));
+        fail(key,
+             "has " + std::to_string(value.size()) + " numbers, expected " + std::to_string(count));
     std::vector<int> out(count);
     for (size_t i = 0; i < count; ++i)
         out[i] = as_integer(value[i], key + "[" + std::to_string(i) + "]");
@@ -251,9 +251,10 @@ std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t
     const Json* v = get(key);
     if (!v) return fallback;
     if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0))
-        fail(key, "is " + (v->is_number() ? python_float_repr(v->get<double>())
-                                          : describe_json_type(*v)) +
-                      ", expected a non-negative integer");
+        fail(key,
+             "is " +
+                 (v->is_number() ? python_float_repr(v->get<double>()) : describe_json_type(*v)) +
+                 ", expected a non-negative integer");
     return v->get<std::uint64_t>();
 }
 

@@ -14,10 +14,10 @@ namespace ov9d {
 std::string find_predicted_nocs(const std::string& pred_root, const std::string& split,
                                 const std::string& scene, int im_id, int gt_index);
 
-// A prediction by its extension: .png (16-bit RGB, docs/conventions.md's encoding), .exr (float RGB) or
-// .npy (H×W×3 float32/float64). Unlike the dataset readers, non-finite values are kept (only
-// the ones under the mask matter, and observe_instance counts them). Throws ov9d::Error naming
-// the file on an unreadable or misshapen file.
+// A prediction by its extension: .png (16-bit RGB, docs/conventions.md's encoding), .exr (float
+// RGB) or .npy (H×W×3 float32/float64). Unlike the dataset readers, non-finite values are kept
+// (only the ones under the mask matter, and observe_instance counts them). Throws ov9d::Error
+// naming the file on an unreadable or misshapen file.
 NocsImage read_predicted_nocs(const std::string& path);
 
 // The dataset's NOCS map of one image (nocs/<im_id:06d>.png), as floats.

@@ -8,15 +8,15 @@
 #include <utility>
 #include <vector>
 
-#include "ov9d/io/instance_fit.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/io/instance_fit.h"
 
 namespace ov9d {
 
 struct Prediction {
-    std::string split;       // "" when scenes sit at the dataset root
-    bool has_split = true;   // false: the file named no split (matched by scene name alone)
-    std::string scene;  // scene folder name
+    std::string split;      // "" when scenes sit at the dataset root
+    bool has_split = true;  // false: the file named no split (matched by scene name alone)
+    std::string scene;      // scene folder name
     int im_id = 0;
     int gt_index = 0;
     int obj_id = 0;

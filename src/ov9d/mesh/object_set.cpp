@@ -108,9 +108,9 @@ ObjectEntry read_entry(JsonReader& f, const fs::path& root) {
     if (ec || !inside(resolved, root))
         f.fail("mesh", in_quotes(entry.mesh) + " leaves the manifest's folder " + root.string());
     if (!fs::exists(resolved, ec))
-        f.fail("mesh",
-               in_quotes(entry.mesh) + " not found (looked for " + resolved.string() + ")");
-    if (!fs::is_regular_file(resolved, ec)) f.fail("mesh", in_quotes(entry.mesh) + " is not a file");
+        f.fail("mesh", in_quotes(entry.mesh) + " not found (looked for " + resolved.string() + ")");
+    if (!fs::is_regular_file(resolved, ec))
+        f.fail("mesh", in_quotes(entry.mesh) + " is not a file");
     if (!loadable_mesh_file(resolved))
         f.fail("mesh", in_quotes(entry.mesh) + " is not in a format ov9d reads");
     entry.mesh_path = resolved.string();

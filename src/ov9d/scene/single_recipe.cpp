@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Recipe values beyond JSON's types, on the shared typed reader (so errors name the key path).
-std::array<double, 3> triple(JsonReader& o, const char* key, const std::array<double, 3>& fallback) {
+std::array<double, 3> triple(JsonReader& o, const char* key,
+                             const std::array<double, 3>& fallback) {
     if (!o.has(key)) return fallback;
     const std::vector<double> v = o.numbers(key, 3);
     return {v[0], v[1], v[2]};
@@ -200,7 +201,8 @@ Json to_json(const std::array<double, 3>& a) {
 }  // namespace
 
 SingleRecipe parse_single_recipe(const Json& json, const std::string& source) {
-    JsonReader o(json, source, UnknownKeys::Error, "", "see scenes/README.md for the recipe's keys");
+    JsonReader o(json, source, UnknownKeys::Error, "",
+                 "see scenes/README.md for the recipe's keys");
     o.expect_object();
     SingleRecipe r;
     r.source = source;
