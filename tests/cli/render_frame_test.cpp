@@ -74,10 +74,10 @@ CliResult* RenderFrame::result_ = nullptr;
 
 TEST_F(RenderFrame, WritesTheDatasetLayoutAndNothingElse) {
     const std::vector<std::string> want = {
-        ".ov9d-render-frame",
-        // The library writer's bookkeeping, as `render single` keeps it (hidden from readers).
+        // The dataset session's bookkeeping, as `render single` keeps it (hidden from readers).
         ".ov9d/frames/train/fuze_000/000000.json",
         ".ov9d/objects/000001.json",
+        ".ov9d/run.json",
         "camera.json",
         "class_list.json",
         "models/models_info.json",

@@ -310,12 +310,12 @@ TEST(BopScene, ModelsInfoAndCameraErrors) {
             parse_models_info,
             "{\"3\": {" + box +
                 R"(, "symmetries_discrete": [[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0.5, 1]]}})"),
-        "obj 3: symmetries_discrete[0]: last row is [0.0, 0.0, 0.5, 1.0], expected [0, 0, 0, 1]");
+        "obj 3: symmetries_discrete[0] has the last row [0.0, 0.0, 0.5, 1.0], expected [0, 0, 0, 1]");
     EXPECT_EQ(
         failure(parse_models_info,
                 "{\"3\": {" + box +
                     R"(, "symmetries_continuous": [{"axis": [0, 0, 0], "offset": [0, 0, 0]}]}})"),
-        "obj 3, symmetries_continuous[0]: axis is zero");
+        "obj 3: symmetries_continuous[0].axis is zero");
     EXPECT_EQ(failure(parse_models_info,
                       "{\"3\": {" + box + R"(, "symmetries_continuous": [{"axis": [0, 0, 1]}]}})"),
               "obj 3: missing symmetries_continuous[0].offset");

@@ -91,6 +91,15 @@ TEST(JsonReader, UnknownKeyIsAnErrorWithItsPathAndTheLikelyKey) {
     EXPECT_EQ(error_of([&] { s.finish(); }), "objectset.json: unknown key 'objects[1].colour'");
 }
 
+TEST(JsonReader, AMissingKeyNamesTheUnreadKeyThatIsLikelyItsTypo) {
+    const Json json = parse_json(R"({"scen": "a", "im_id": 3})", "p.json");
+    JsonReader r(json, "p.json");
+    r.integer("im_id");
+    EXPECT_EQ(error_of([&] { r.string("scene"); }),
+              "p.json: missing scene (is 'scen' meant to be it?)");
+    EXPECT_EQ(error_of([&] { r.string("category"); }), "p.json: missing category");
+}
+
 TEST(JsonReader, UnknownKeysOfInterchangeFilesAreWarnedOncePerPath) {
     std::vector<std::string> lines;
     auto previous = set_log_sink([&](const std::string& line) { lines.push_back(line); });
@@ -102,13 +111,11 @@ TEST(JsonReader, UnknownKeysOfInterchangeFilesAreWarnedOncePerPath) {
     for (JsonReader& p : r.elements("predictions")) p.string("scene");
     r.finish();
     set_log_sink(previous);
+    // In reading order: the top object first, then each prediction.
     ASSERT_EQ(lines.size(), 3u);
-    EXPECT_NE(lines[0].find("unknown key 'predictions[0].mask' ignored (2 times)"),
-              std::string::npos)
-        << lines[0];
-    EXPECT_NE(lines[1].find("unknown key 'predictions[2].extra' ignored"), std::string::npos);
-    EXPECT_EQ(lines[1].find("times"), std::string::npos);
-    EXPECT_NE(lines[2].find("unknown key 'tool' ignored"), std::string::npos);
+    EXPECT_EQ(lines[0], "warning: pred.json: unknown key 'tool' ignored");
+    EXPECT_EQ(lines[1], "warning: pred.json: unknown key 'predictions[0].mask' ignored (2 times)");
+    EXPECT_EQ(lines[2], "warning: pred.json: unknown key 'predictions[2].extra' ignored");
 }
 
 TEST(JsonReader, KeptKeysAreWhatNoGetterRead) {

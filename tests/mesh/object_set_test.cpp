@@ -100,7 +100,11 @@ TEST(ObjectSet, ManifestErrors) {
     TempDir outside;
     outside.write("secret.obj", kTriangleObj);
 
-    expect_manifest_error(dir, R"({"objects": [], "colour": 1})", {"colour"});
+    expect_manifest_error(dir, R"({"objects": [{"name": "a_1", "mesh": "a.obj"}], "colour": 1})",
+                          {"unknown key 'colour'"});
+    // A misspelt required key: the error says which key it probably is.
+    expect_manifest_error(dir, R"({"object": [{"name": "a_1", "mesh": "a.obj"}]})",
+                          {"missing \"objects\"", "'object'"});
     expect_manifest_error(dir, R"({"objects": [{"name": "a_1", "mesh": "a.obj", "colour": 1}]})",
                           {"objects[0]", "colour"});
     expect_manifest_error(dir, R"({"objects": [{"name": "a_1", "mesh": "a.obj"},

@@ -165,12 +165,12 @@ TEST(SingleRecipe, UnknownKeysNameTheirDottedPath) {
 TEST(SingleRecipe, WrongTypes) {
     expect_error("[]", "is an array, expected an object");
     expect_error(R"({"views": "10"})", "views is a string, expected an integer");
-    expect_error(R"({"views": 10.5})", "views is a number, expected an integer");
+    expect_error(R"({"views": 10.5})", "views is 10.5, expected an integer");
     expect_error(R"({"lights": 3})", "lights is a number, expected an object");
     expect_error(R"({"distance": "far"})", "distance is a string, expected a number or [lo, hi]");
     expect_error(R"({"distance": [1, 2, 3]})", "distance is an array, expected a number or");
     expect_error(R"({"split": 1})", "split is a number, expected a string");
-    expect_error(R"({"up": [0, 1]})", "up is an array, expected an array of 3 numbers");
+    expect_error(R"({"up": [0, 1]})", "up has 2 numbers, expected 3");
     expect_error(R"({"up": [0, "1", 0]})", "up[1] is a string, expected a number");
     expect_error(R"({"depth_scale": "0.1"})", "depth_scale is a string, expected a number");
     expect_error(R"({"camera": {"preset": "kinect"}})", "camera.preset is 'kinect'");
@@ -202,8 +202,8 @@ TEST(SingleRecipe, OutOfRangeValues) {
                  "background.color_min and color_max must not be negative");
     expect_error(R"({"up": [0, 0, 0]})", "up must not be zero");
     expect_error(R"({"rgb": "tiff"})", "rgb must be 'jpg' or 'png'");
-    expect_error(R"({"seed": -1})", "seed is a number, expected a non-negative integer");
-    expect_error(R"({"seed": 1.5})", "seed is a number, expected a non-negative integer");
+    expect_error(R"({"seed": -1})", "seed is -1, expected a non-negative integer");
+    expect_error(R"({"seed": 1.5})", "seed is 1.5, expected a non-negative integer");
     expect_error(R"({"spp": 0})", "spp must be in [1, 65536]");
     expect_error(R"({"max_depth": 65})", "max_depth must be in [1, 64]");
     expect_error(R"({"depth_scale": 0})", "depth_scale must be positive");

@@ -104,19 +104,19 @@ TEST(AnnotationFile, Errors) {
     expect_error("can_001", R"({"name": "can_001", "axis": [0, 0, 1]})", "unknown key 'axis'");
     expect_error("can_001", R"({"name": "can_002"})",
                  "names object 'can_002' but the file is named for 'can_001'");
-    expect_error("can_001", R"({"name": 1})", "name is not a string");
-    expect_error("can_001", R"({"note": ["a"]})", "note is not a string");
+    expect_error("can_001", R"({"name": 1})", "name is a number, expected a string");
+    expect_error("can_001", R"({"note": ["a"]})", "note is an array, expected a string");
     expect_error("can_001", "[]", "expected an annotation object");
     // Not a rotation: a scale, and a mirror (det −1; a mirror is not a pose).
     expect_error("can_001",
                  R"({"symmetries_discrete": [[2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]]})",
-                 "symmetries_discrete[0]: the 3×3 part is not a rotation matrix");
+                 "symmetries_discrete[0] has a 3×3 part that is not a rotation matrix");
     expect_error("can_001",
                  R"({"symmetries_discrete": [[-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]]})",
                  "not a rotation matrix");
     expect_error("can_001",
                  R"({"symmetries_discrete": [[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1]]})",
-                 "last row is");
+                 "has the last row [0.0, 0.0, 1.0, 1.0]");
     expect_error("can_001", R"({"symmetries_discrete": [[1, 0, 0]]})", "symmetries_discrete[0]");
     expect_error("can_001",
                  R"({"symmetries_continuous": [{"axis": [0, 0, 0], "offset": [0, 0, 0]}]})",

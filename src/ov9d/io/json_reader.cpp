@@ -143,9 +143,12 @@ bool JsonReader::has(const std::string& key) {
 
 const Json& JsonReader::at(const std::string& key) {
     const Json* v = get(key);
-    if (!v)
-        throw Error(state_->source,
-                    (context_.empty() ? "" : context_ + ": ") + "missing " + path_of(key));
+    if (!v) {
+        const std::string typo = misspelling_of(key);
+        throw Error(state_->source, (context_.empty() ? "" : context_ + ": ") + "missing " +
+                                        path_of(key) +
+                                        (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
+    }
     return *v;
 }
 
@@ -251,10 +254,11 @@ std::uint64_t JsonReader::unsigned_integer(const std::string& key, std::uint64_t
     const Json* v = get(key);
     if (!v) return fallback;
     if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0))
-        fail(key,
-             "is " +
-                 (v->is_number() ? python_float_repr(v->get<double>()) : describe_json_type(*v)) +
-                 ", expected a non-negative integer");
+        fail(key, "is " +
+                      (v->is_number_integer() ? std::to_string(v->get<std::int64_t>())
+                       : v->is_number()       ? python_float_repr(v->get<double>())
+                                              : describe_json_type(*v)) +
+                      ", expected a non-negative integer");
     return v->get<std::uint64_t>();
 }
 
@@ -291,6 +295,22 @@ std::vector<JsonReader> JsonReader::elements(const std::string& key) {
             JsonReader(state_, (*v)[i], path_of(key) + "[" + std::to_string(i) + "]", context_));
     }
     return out;
+}
+
+std::string JsonReader::misspelling_of(const std::string& key) const {
+    if (!json_.is_object()) return "";
+    const State::Node& node = state_->nodes[node_];
+    std::string best_key;
+    size_t best = std::max<size_t>(2, key.size() / 3) + 1;
+    for (const auto& item : json_.items()) {
+        if (state_->was_read(node, item.key())) continue;
+        const size_t d = edit_distance(key, item.key());
+        if (d < best) {
+            best = d;
+            best_key = item.key();
+        }
+    }
+    return best_key;
 }
 
 Json JsonReader::unread() const {

@@ -70,6 +70,9 @@ class JsonReader {
     // Absent: none.
     std::vector<JsonReader> elements(const std::string& key);
 
+    // A key of this object, not read, that is a small edit away from `key` (a likely typo of
+    // it), or "".
+    std::string misspelling_of(const std::string& key) const;
     // This object's keys that no getter asked for (UnknownKeys::Keep's way to round-trip them).
     Json unread() const;
     // Reports the unknown keys of this object and of every object read through it (children,

@@ -172,7 +172,11 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
         throw Error(manifest_path,
                     "expected an object with \"objects\", found " + describe_json_type(doc));
     const Json* objects = reader.get("objects");
-    if (!objects) throw Error(manifest_path, "missing \"objects\"");
+    if (!objects) {
+        const std::string typo = reader.misspelling_of("objects");
+        throw Error(manifest_path, "missing \"objects\"" +
+                                       (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
+    }
     if (!objects->is_array())
         throw Error(manifest_path,
                     "\"objects\" must be an array, not " + describe_json_type(*objects));
