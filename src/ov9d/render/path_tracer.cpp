@@ -46,6 +46,15 @@ Vec3 offset_origin(const Vec3& p, const Vec3& ng, const Vec3& dir) {
     return p + (ng.dot(dir) >= 0 ? eps : -eps) * ng;
 }
 
+// What a path carries from one vertex to the next.
+struct PathState {
+    Vec3 org = Vec3::Zero();  // camera frame, mm
+    Vec3 dir;                 // unit
+    Rgb beta = Rgb::Ones();   // throughput
+    double prev_pdf = 0.0;    // solid-angle pdf of the BSDF sample that led here; 0 at the camera
+    Vec3 prev_p = Vec3::Zero();
+};
+
 class PathTracer {
   public:
     PathTracer(const FrameScene& scene, const Camera& cam, const LightSet& lights,
@@ -64,6 +73,151 @@ class PathTracer {
         }
     }
 
+    Rgb trace_background(int x, int y, PixelSampler& sampler) const {
+        return background(camera_dir(x, y, sampler), x, y);
+    }
+
+    // One sample of the radiance arriving through pixel (x, y).
+    Rgb trace(int x, int y, PixelSampler& sampler) const {
+        PathState path;
+        path.dir = camera_dir(x, y, sampler);
+        Rgb L = Rgb::Zero();
+        for (int depth = 0;; ++depth) {
+            const RTCRayHit rh = intersect(path, depth);
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                L += escaped(path, depth, x, y);
+                break;
+            }
+            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
+                L += rect_light_seen(path, depth, rh);
+                break;
+            }
+            const int inst_id = int(rh.hit.instID[0]);
+            const RenderInstance& inst = scene_.instances()[inst_id];
+            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+            auto hit =
+                inst.shape->refine_hit(model_from_cam * path.org, model_from_cam.R * path.dir,
+                                       int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
+            if (!hit) break;
+            const ShadingPoint sp = shade(*inst.shape, *hit, inst.cam_from_model);
+            if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, *hit, sp);
+            if (depth + 1 >= settings_.max_depth) break;
+
+            const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);
+            L += clamped(sample_ld(sp, bsdf, path.beta, sampler), depth);
+            if (!sample_next_vertex(bsdf, sp, depth, sampler, &path)) break;
+        }
+        return L;
+    }
+
+  private:
+    Vec3 camera_dir(int x, int y, PixelSampler& sampler) const {
+        const Vec2 jitter = sampler.next_2d();
+        return camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
+    }
+
+    // The closest surface along the path's next segment. Camera rays see rect lights only if
+    // asked (Cycles' lamps are invisible to them).
+    RTCRayHit intersect(const PathState& path, int depth) const {
+        const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
+        RTCRayHit rh;
+        init_ray(rh.ray, path.org, path.dir, std::numeric_limits<float>::infinity(),
+                 lights_seen ? kSolidMask | kLightMask : kSolidMask);
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect1(scene_.scene(), &ctx, &rh);
+        return rh;
+    }
+
+    // MIS weight of light that BSDF sampling found; the camera ray had no light sampling to
+    // compete with (prev_pdf 0), and takes it all.
+    static double bsdf_sampled_weight(const PathState& path, double light_pdf) {
+        return path.prev_pdf > 0 ? power_heuristic(path.prev_pdf, light_pdf) : 1.0;
+    }
+
+    // A path that left the scene: the background for camera rays, the environment after.
+    Rgb escaped(const PathState& path, int depth, int x, int y) const {
+        if (depth == 0) return background(path.dir, x, y);
+        const double w = bsdf_sampled_weight(path, lights_.pdf_environment(path.dir));
+        return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth);
+    }
+
+    Rgb rect_light_seen(const PathState& path, int depth, const RTCRayHit& rh) const {
+        const int rect = int(rh.hit.geomID - scene_.first_light_geom());
+        const Rgb Le = lights_.rect_radiance(rect, path.dir);
+        const double w =
+            bsdf_sampled_weight(path, lights_.pdf_rect(rect, path.prev_p, path.dir, rh.ray.tfar));
+        return clamped(path.beta.cwiseProduct(Le) * float(w), depth);
+    }
+
+    Rgb emission_seen(const PathState& path, int depth, int inst_id, const SurfaceHit& hit,
+                      const ShadingPoint& sp) const {
+        const double w = bsdf_sampled_weight(
+            path, lights_.pdf_emissive(inst_id, hit.prim, path.prev_p, path.dir, hit.t, sp.ng));
+        return clamped(path.beta.cwiseProduct(sp.emission) * float(w), depth);
+    }
+
+    // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
+    // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products, and always
+    // draws the same two sampler dimensions.
+    Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta,
+                  PixelSampler& sampler) const {
+        const double u_light = sampler.next_1d();
+        const Vec2 u_light2 = sampler.next_2d();
+        LightSample ls;
+        if (!lights_.sample(sp.p, u_light, u_light2, &ls)) return Rgb::Zero();
+        const Rgb f = bsdf.eval(ls.wi);
+        if (!(f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0)) return Rgb::Zero();
+        if (!unoccluded(sp, ls)) return Rgb::Zero();
+        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
+        return beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
+    }
+
+    // Whether the light sample is visible from the shading point.
+    bool unoccluded(const ShadingPoint& sp, const LightSample& ls) const {
+        RTCRay shadow;
+        const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
+        // Stop short of the light's own surface (an emissive mesh is solid), measured from the
+        // offset origin, which sits nearer the light than sp.p.
+        const float tfar = std::isfinite(ls.distance)
+                               ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
+                               : std::numeric_limits<float>::infinity();
+        init_ray(shadow, o, ls.wi, tfar, kSolidMask);
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcOccluded1(scene_.scene(), &ctx, &shadow);
+        return shadow.tfar >= 0;  // Embree marks an occluded ray with tfar = −inf
+    }
+
+    // Samples the BSDF for the path's next direction and applies Russian roulette; false ends
+    // the path. Draws three sampler dimensions whatever happens.
+    bool sample_next_vertex(const Bsdf& bsdf, const ShadingPoint& sp, int depth,
+                            PixelSampler& sampler, PathState* path) const {
+        const double u_lobe = sampler.next_1d();
+        const Vec2 u_dir = sampler.next_2d();
+        const double u_rr = sampler.next_1d();
+        BsdfSample bs;
+        if (!bsdf.sample(u_lobe, u_dir, &bs)) return false;
+        path->beta = path->beta.cwiseProduct(bs.weight);
+        path->prev_pdf = bs.pdf;
+        path->prev_p = sp.p;
+        path->org = offset_origin(sp.p, sp.ng, bs.wi);
+        path->dir = bs.wi;
+        if (depth + 1 >= settings_.rr_start_depth && !survives_roulette(u_rr, &path->beta))
+            return false;
+        return path->beta.allFinite() && path->beta.maxCoeff() > 0;
+    }
+
+    // Ends dim paths with probability 1 − max(beta) (at most 0.95), and reweights survivors.
+    static bool survives_roulette(double u_rr, Rgb* beta) {
+        const float q = std::max(0.05f, 1.0f - beta->maxCoeff());
+        if (u_rr < q) return false;
+        *beta /= (1.0f - q);
+        return true;
+    }
+
     // Cycles' "clamp indirect": a contribution of a path that has bounced (`bounces` ≥ 1) is
     // scaled down so its channels sum to at most the limit. Biased, but it tames the fireflies
     // of small bright lights seen through a bounce; 0 turns it off.
@@ -74,121 +228,6 @@ class PathTracer {
                                               : contribution;
     }
 
-    Rgb trace_background(int x, int y, PixelSampler& sampler) const {
-        const Vec2 jitter = sampler.next_2d();
-        return background(camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized(), x, y);
-    }
-
-    Rgb trace(int x, int y, PixelSampler& sampler) const {
-        const Vec2 jitter = sampler.next_2d();
-        Vec3 dir = camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
-        Vec3 org = Vec3::Zero();
-        Rgb L = Rgb::Zero(), beta = Rgb::Ones();
-        double prev_pdf = 0.0;
-        Vec3 prev_p = Vec3::Zero();
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-
-        for (int depth = 0;; ++depth) {
-            RTCRayHit rh;
-            // Camera rays see rect lights only if asked (Cycles' lamps are invisible to them).
-            const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
-            init_ray(rh.ray, org, dir, std::numeric_limits<float>::infinity(),
-                     lights_seen ? kSolidMask | kLightMask : kSolidMask);
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(scene_.scene(), &ctx, &rh);
-
-            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-                if (depth == 0) {
-                    L += background(dir, x, y);
-                } else {
-                    const double w = prev_pdf > 0
-                                         ? power_heuristic(prev_pdf, lights_.pdf_environment(dir))
-                                         : 1.0;
-                    L += clamped(beta.cwiseProduct(env_.radiance(dir)) * float(w), depth);
-                }
-                break;
-            }
-            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {  // a rectangle light
-                const int rect = int(rh.hit.geomID - scene_.first_light_geom());
-                const Rgb Le = lights_.rect_radiance(rect, dir);
-                const double w = depth == 0 || prev_pdf <= 0
-                                     ? 1.0
-                                     : power_heuristic(prev_pdf, lights_.pdf_rect(rect, prev_p, dir,
-                                                                                  rh.ray.tfar));
-                L += clamped(beta.cwiseProduct(Le) * float(w), depth);
-                break;
-            }
-
-            const int inst_id = int(rh.hit.instID[0]);
-            const RenderInstance& inst = scene_.instances()[inst_id];
-            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-            auto hit = inst.shape->refine_hit(model_from_cam * org, model_from_cam.R * dir,
-                                              int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
-            if (!hit) break;
-            const ShadingPoint sp = shade(*inst.shape, *hit, inst.cam_from_model);
-
-            if (sp.emission.maxCoeff() > 0) {
-                const double w =
-                    depth == 0 || prev_pdf <= 0
-                        ? 1.0
-                        : power_heuristic(prev_pdf, lights_.pdf_emissive(inst_id, hit->prim, prev_p,
-                                                                         dir, hit->t, sp.ng));
-                L += clamped(beta.cwiseProduct(sp.emission) * float(w), depth);
-            }
-            if (depth + 1 >= settings_.max_depth) break;
-
-            const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -dir);
-
-            // Next-event estimation.
-            const double u_light = sampler.next_1d();
-            const Vec2 u_light2 = sampler.next_2d();
-            LightSample ls;
-            if (lights_.sample(sp.p, u_light, u_light2, &ls)) {
-                const Rgb f = bsdf.eval(ls.wi);
-                if (f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0) {
-                    RTCRay shadow;
-                    const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
-                    // Stop short of the light's own surface (an emissive mesh is solid), measured
-                    // from the offset origin, which sits nearer the light than sp.p.
-                    const float tfar =
-                        std::isfinite(ls.distance)
-                            ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
-                            : std::numeric_limits<float>::infinity();
-                    init_ray(shadow, o, ls.wi, tfar, kSolidMask);
-                    rtcOccluded1(scene_.scene(), &ctx, &shadow);
-                    if (shadow.tfar >= 0) {
-                        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
-                        L += clamped(
-                            beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf),
-                            depth);
-                    }
-                }
-            }
-
-            // Continue the path by sampling the BSDF.
-            const double u_lobe = sampler.next_1d();
-            const Vec2 u_dir = sampler.next_2d();
-            const double u_rr = sampler.next_1d();
-            BsdfSample bs;
-            if (!bsdf.sample(u_lobe, u_dir, &bs)) break;
-            beta = beta.cwiseProduct(bs.weight);
-            prev_pdf = bs.pdf;
-            prev_p = sp.p;
-            org = offset_origin(sp.p, sp.ng, bs.wi);
-            dir = bs.wi;
-            if (depth + 1 >= settings_.rr_start_depth) {
-                const float q = std::max(0.05f, 1.0f - beta.maxCoeff());
-                if (u_rr < q) break;
-                beta /= (1.0f - q);
-            }
-            if (!beta.allFinite() || beta.maxCoeff() <= 0) break;
-        }
-        return L;
-    }
-
-  private:
     const FrameScene& scene_;
     const Camera& cam_;
     const LightSet& lights_;
