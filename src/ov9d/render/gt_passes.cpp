@@ -92,154 +92,189 @@ struct BoxAccumulator {
     std::array<int, 4> box() const { return {x0, y0, x1 - x0, y1 - y0}; }
 };
 
-}  // namespace
+// Pass 1, one pixel: the visible surface Embree found along the ray through the pixel centre
+// (camera-frame direction `dir`, z = 1), refined in double precision.
+void record_visible(const FrameScene& scene, int x, int y, const Vec3& dir, unsigned inst_id,
+                    unsigned prim, float u, float v, float tfar, const Vec3& ng_embree,
+                    GtImages* gt) {
+    const RenderInstance& inst = scene.instances()[inst_id];
+    const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+    const Vec3 org_model = model_from_cam.t;  // the camera centre
+    const Vec3 dir_model = model_from_cam.R * dir;
+    auto hit = inst.shape->refine_hit(org_model, dir_model, int(prim), u, v, tfar);
+    const size_t p = gt->pixel(x, y);
+    const double t = hit ? hit->t : double(tfar);
+    gt->depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
+    Vec3 n_cam = hit ? Vec3(inst.cam_from_model.R * hit->ng_model) : ng_embree.normalized();
+    if (n_cam.dot(dir) > 0) n_cam = -n_cam;
+    gt->normal_cam[p] = n_cam.cast<float>();
+    const int g = scene.gt_index(int(inst_id));
+    if (g < 0) return;
+    gt->gt_index[p] = g;
+    const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
+    const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
+    gt->nocs[p] = nocs_of(p_model, size.norm());
+    gt->objects[g].visible[p] = 1;
+    gt->objects[g].amodal[p] = 1;
+}
 
-GtImages render_gt(const FrameScene& scene, const Camera& camera) {
+// Pass 1, one 4×4 block of pixels with corner (x0, y0): a 16-ray packet, only for the pixels a
+// projected bounding box covers.
+void trace_visible_block(const FrameScene& scene, const Camera& camera,
+                         const std::vector<std::uint8_t>& covered, int x0, int y0,
+                         RTCIntersectContext* ctx, GtImages* gt) {
     const int W = camera.width, H = camera.height;
-    if (W <= 0 || H <= 0) throw Error("camera", "image size must be positive");
-    if (!(camera.fx() > 0) || !(camera.fy() > 0) || !camera.K.allFinite())
-        throw Error("camera", "focal lengths must be positive and finite");
+    alignas(64) int valid[16];
+    bool any = false;
+    for (int i = 0; i < 16; ++i) {
+        const int x = x0 + (i & 3), y = y0 + (i >> 2);
+        valid[i] = (x < W && y < H && covered[size_t(y) * W + x]) ? -1 : 0;
+        any |= valid[i] != 0;
+    }
+    if (!any) return;  // most blocks: decided before building any ray
+    RTCRayHit16 rh;
+    for (int i = 0; i < 16; ++i) {
+        const int x = x0 + (i & 3), y = y0 + (i >> 2);
+        const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
+        rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
+        rh.ray.dir_x[i] = float(dir.x());
+        rh.ray.dir_y[i] = float(dir.y());
+        rh.ray.dir_z[i] = float(dir.z());
+        rh.ray.tnear[i] = 0.0f;
+        rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+        rh.ray.time[i] = 0.0f;
+        rh.ray.mask[i] = kSolidMask;
+        rh.ray.id[i] = unsigned(i);
+        rh.ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene.scene(), ctx, &rh);
+    for (int i = 0; i < 16; ++i) {
+        if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+        const int x = x0 + (i & 3), y = y0 + (i >> 2);
+        record_visible(scene, x, y, camera_ray_dir(camera, x + 0.5, y + 0.5), rh.hit.instID[0][i],
+                       rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
+                       Vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), gt);
+    }
+}
 
+// Pass 1: the visible surface of each pixel centre, in 4×4 packets (camera rays are coherent),
+// only where a projected bounding box can be met: elsewhere nothing is hit. Bands of four rows
+// run in parallel; each pixel is written by one band only.
+void visible_surface_pass(const FrameScene& scene, const Camera& camera, GtImages* gt) {
+    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, false);
+    tbb::parallel_for(0, (camera.height + 3) / 4, [&](int band) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        for (int x0 = 0; x0 < camera.width; x0 += 4)
+            trace_visible_block(scene, camera, covered, x0, 4 * band, &ctx, gt);
+    });
+}
+
+// What one row of pass 2 found: canvas pixels covered, and their box.
+struct AmodalRow {
+    int all = 0;
+    BoxAccumulator box;
+};
+
+// Pass 2, one canvas row y of object g over columns [x0, x1): a pixel is the object's if pass 1
+// saw it there, or else if a ray that can hit only this object is occluded.
+AmodalRow amodal_row(const FrameScene& scene, const Camera& camera, int g, int y, int x0, int x1,
+                     ObjectGt* obj) {
+    const int W = camera.width, H = camera.height;
+    const int inst_index = scene.object_instances()[g];
+    InstanceFilterContext fctx;
+    rtcInitIntersectContext(&fctx.context);
+    fctx.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    fctx.wanted_instance = static_cast<unsigned>(inst_index);
+    if (scene.object_count() > 30) fctx.context.filter = instance_filter;  // shared mask bits
+    AmodalRow row;
+    for (int x = x0; x < x1; ++x) {
+        const bool inside = x >= 0 && y >= 0 && x < W && y < H;
+        const size_t p = inside ? size_t(y) * W + x : 0;
+        bool covered = inside && obj->visible[p];
+        if (!covered) {
+            RTCRay ray = make_ray(camera_ray_dir(camera, x + 0.5, y + 0.5), object_mask_bit(g)).ray;
+            rtcOccluded1(scene.scene(), &fctx.context, &ray);
+            covered = ray.tfar < 0;  // Embree marks an occluded ray with tfar = −inf
+        }
+        if (!covered) continue;
+        ++row.all;
+        row.box.add(x, y);
+        if (inside) obj->amodal[p] = 1;
+    }
+    return row;
+}
+
+// bop_toolkit's counts and boxes of object g, from its amodal rows and the finished masks.
+void count_object(const std::vector<AmodalRow>& rows, const GtImages& gt, ObjectGt* obj) {
+    BoxAccumulator box;
+    for (const AmodalRow& row : rows) {
+        obj->px_count_all += row.all;
+        box.merge(row.box);
+    }
+    BoxAccumulator box_visib;
+    for (int y = 0; y < gt.height; ++y)
+        for (int x = 0; x < gt.width; ++x) {
+            const size_t p = gt.pixel(x, y);
+            if (obj->visible[p]) {
+                ++obj->px_count_visib;
+                box_visib.add(x, y);
+            }
+            if (obj->amodal[p] && gt.depth_mm[p] > 0) ++obj->px_count_valid;
+        }
+    // As bop_toolkit: boxes only for objects with a visible pixel.
+    if (obj->px_count_visib > 0) {
+        obj->bbox_obj = box.box();
+        obj->bbox_visib = box_visib.box();
+    }
+    obj->visib_fract =
+        obj->px_count_all > 0 ? double(obj->px_count_visib) / obj->px_count_all : 0.0;
+}
+
+// Pass 2: per object, the pixels of the 3W×3H canvas inside its projected box that pass 1 did
+// not already give it, with rays that can hit only that object (its mask bit, and the instance
+// filter when bits are shared). Rows run in parallel; their counts are summed in row order.
+void amodal_pass(const FrameScene& scene, const Camera& camera, int g, GtImages* gt) {
+    const RenderInstance& inst = scene.instances()[scene.object_instances()[g]];
+    const auto b = projected_bounds(inst, camera);
+    ObjectGt& obj = gt->objects[g];
+    std::vector<AmodalRow> rows(std::max(0, b[3] - b[1]));
+    tbb::parallel_for(b[1], b[3], [&](int y) {
+        rows[y - b[1]] = amodal_row(scene, camera, g, y, b[0], b[2], &obj);
+    });
+    count_object(rows, *gt, &obj);
+}
+
+GtImages empty_gt(int width, int height, int objects) {
     GtImages gt;
-    gt.width = W;
-    gt.height = H;
-    const size_t n = size_t(W) * H;
+    gt.width = width;
+    gt.height = height;
+    const size_t n = size_t(width) * height;
     gt.depth_mm.assign(n, 0.0f);
     gt.gt_index.assign(n, -1);
     gt.nocs.assign(n, Eigen::Vector3f::Zero());
     gt.normal_cam.assign(n, Eigen::Vector3f::Zero());
-    const int objects = scene.object_count();
     gt.objects.resize(objects);
     for (ObjectGt& o : gt.objects) {
         o.amodal.assign(n, 0);
         o.visible.assign(n, 0);
     }
+    return gt;
+}
 
-    // Pass 1: the visible surface of each pixel centre, in 4×4 packets (camera rays are
-    // coherent), only where a projected bounding box can be met: elsewhere nothing is hit.
-    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, false);
-    auto record = [&](int x, int y, const Vec3& dir, unsigned inst_id, unsigned prim, float u,
-                      float v, float tfar, const Vec3& ng_embree) {
-        const RenderInstance& inst = scene.instances()[inst_id];
-        const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-        const Vec3 org_model = model_from_cam.t;  // the camera centre
-        const Vec3 dir_model = model_from_cam.R * dir;
-        auto hit = inst.shape->refine_hit(org_model, dir_model, int(prim), u, v, tfar);
-        const size_t p = gt.pixel(x, y);
-        const double t = hit ? hit->t : double(tfar);
-        gt.depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
-        Vec3 n_cam = hit ? Vec3(inst.cam_from_model.R * hit->ng_model) : ng_embree.normalized();
-        if (n_cam.dot(dir) > 0) n_cam = -n_cam;
-        gt.normal_cam[p] = n_cam.cast<float>();
-        const int g = scene.gt_index(int(inst_id));
-        if (g < 0) return;
-        gt.gt_index[p] = g;
-        const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
-        const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
-        gt.nocs[p] = nocs_of(p_model, size.norm());
-        gt.objects[g].visible[p] = 1;
-        gt.objects[g].amodal[p] = 1;
-    };
-    tbb::parallel_for(0, (H + 3) / 4, [&](int band) {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        for (int x0 = 0; x0 < W; x0 += 4) {
-            alignas(64) int valid[16];
-            bool any = false;
-            for (int i = 0; i < 16; ++i) {
-                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
-                valid[i] = (x < W && y < H && covered[size_t(y) * W + x]) ? -1 : 0;
-                any |= valid[i] != 0;
-            }
-            if (!any) continue;  // most blocks: decided before building any ray
-            RTCRayHit16 rh;
-            for (int i = 0; i < 16; ++i) {
-                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
-                const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
-                rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
-                rh.ray.dir_x[i] = float(dir.x());
-                rh.ray.dir_y[i] = float(dir.y());
-                rh.ray.dir_z[i] = float(dir.z());
-                rh.ray.tnear[i] = 0.0f;
-                rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
-                rh.ray.time[i] = 0.0f;
-                rh.ray.mask[i] = kSolidMask;
-                rh.ray.id[i] = unsigned(i);
-                rh.ray.flags[i] = 0;
-                rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-                rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-            }
-            rtcIntersect16(valid, scene.scene(), &ctx, &rh);
-            for (int i = 0; i < 16; ++i) {
-                if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-                const int x = x0 + (i & 3), y = 4 * band + (i >> 2);
-                record(x, y, camera_ray_dir(camera, x + 0.5, y + 0.5), rh.hit.instID[0][i],
-                       rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
-                       Vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]));
-            }
-        }
-    });
+}  // namespace
 
-    // Pass 2: per object, the pixels of the 3W×3H canvas inside its projected box that pass 1
-    // did not already give it, with rays that can hit only that object (its mask bit, and the
-    // instance filter when bits are shared).
-    const bool shared_bits = objects > 30;
-    for (int g = 0; g < objects; ++g) {
-        const int inst_index = scene.object_instances()[g];
-        const RenderInstance& inst = scene.instances()[inst_index];
-        const auto b = projected_bounds(inst, camera);
-        ObjectGt& obj = gt.objects[g];
-        struct Partial {
-            int all = 0;
-            BoxAccumulator box;
-        };
-        std::vector<Partial> rows(std::max(0, b[3] - b[1]));
-        tbb::parallel_for(b[1], b[3], [&](int y) {
-            InstanceFilterContext fctx;
-            rtcInitIntersectContext(&fctx.context);
-            fctx.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            fctx.wanted_instance = static_cast<unsigned>(inst_index);
-            if (shared_bits) fctx.context.filter = instance_filter;
-            Partial& part = rows[y - b[1]];
-            for (int x = b[0]; x < b[2]; ++x) {
-                const bool inside = x >= 0 && y >= 0 && x < W && y < H;
-                bool covered = inside && obj.visible[gt.pixel(x, y)];
-                if (!covered) {
-                    RTCRay ray =
-                        make_ray(camera_ray_dir(camera, x + 0.5, y + 0.5), object_mask_bit(g)).ray;
-                    rtcOccluded1(scene.scene(), &fctx.context, &ray);
-                    covered = ray.tfar < 0;  // Embree marks an occluded ray with tfar = −inf
-                }
-                if (!covered) continue;
-                ++part.all;
-                part.box.add(x, y);
-                if (inside) obj.amodal[gt.pixel(x, y)] = 1;
-            }
-        });
-        BoxAccumulator box;
-        for (const Partial& part : rows) {
-            obj.px_count_all += part.all;
-            box.merge(part.box);
-        }
-        BoxAccumulator box_visib;
-        for (int y = 0; y < H; ++y)
-            for (int x = 0; x < W; ++x) {
-                const size_t p = gt.pixel(x, y);
-                if (obj.visible[p]) {
-                    ++obj.px_count_visib;
-                    box_visib.add(x, y);
-                }
-                if (obj.amodal[p] && gt.depth_mm[p] > 0) ++obj.px_count_valid;
-            }
-        // As bop_toolkit: boxes only for objects with a visible pixel.
-        if (obj.px_count_visib > 0) {
-            obj.bbox_obj = box.box();
-            obj.bbox_visib = box_visib.box();
-        }
-        obj.visib_fract =
-            obj.px_count_all > 0 ? double(obj.px_count_visib) / obj.px_count_all : 0.0;
-    }
+GtImages render_gt(const FrameScene& scene, const Camera& camera) {
+    if (camera.width <= 0 || camera.height <= 0)
+        throw Error("camera", "image size must be positive");
+    if (!(camera.fx() > 0) || !(camera.fy() > 0) || !camera.K.allFinite())
+        throw Error("camera", "focal lengths must be positive and finite");
+    GtImages gt = empty_gt(camera.width, camera.height, scene.object_count());
+    visible_surface_pass(scene, camera, &gt);
+    for (int g = 0; g < scene.object_count(); ++g) amodal_pass(scene, camera, g, &gt);
     return gt;
 }
 
