@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ov9d/render/embree_ray.h"
+
 namespace ov9d::bench {
 namespace {
 
@@ -29,19 +31,9 @@ void trace_rows_single(RTCScene scene, const Camera& cam, const PixelRays& pr, u
         RTCIntersectContext ctx = coherent_context();
         const float dy = pr.dir_y(y);
         for (int x = box.x0; x < box.x1; ++x) {
-            RTCRayHit rh;
-            rh.ray.org_x = rh.ray.org_y = rh.ray.org_z = 0.0f;
-            rh.ray.dir_x = pr.dir_x(x);
-            rh.ray.dir_y = dy;
-            rh.ray.dir_z = 1.0f;
-            rh.ray.tnear = 0.0f;
-            rh.ray.tfar = std::numeric_limits<float>::infinity();
-            rh.ray.time = 0.0f;
-            rh.ray.mask = mask;
-            rh.ray.id = 0;
-            rh.ray.flags = 0;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            RTCRayHit rh =
+                ray_hit_query(Eigen::Vector3f::Zero(), Eigen::Vector3f(pr.dir_x(x), dy, 1.0f),
+                              std::numeric_limits<float>::infinity(), mask);
             rtcIntersect1(scene, &ctx, &rh);
             t[size_t(y) * W + x] = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? rh.ray.tfar : 0.0f;
         }
@@ -83,18 +75,9 @@ void trace_blocks(RTCScene scene, const Camera& cam, const PixelRays& pr, unsign
             for (int i = 0; i < N; ++i) {
                 const int x = x0 + i % P::kBlockW, y = y0 + i / P::kBlockW;
                 valid[i] = (x < W && y < H) ? -1 : 0;
-                rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
-                rh.ray.dir_x[i] = pr.dir_x(x);
-                rh.ray.dir_y[i] = pr.dir_y(y);
-                rh.ray.dir_z[i] = 1.0f;
-                rh.ray.tnear[i] = 0.0f;
-                rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
-                rh.ray.time[i] = 0.0f;
-                rh.ray.mask[i] = mask;
-                rh.ray.id[i] = 0;
-                rh.ray.flags[i] = 0;
-                rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-                rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+                set_ray_lane(rh, i, Eigen::Vector3f::Zero(),
+                             Eigen::Vector3f(pr.dir_x(x), pr.dir_y(y), 1.0f),
+                             std::numeric_limits<float>::infinity(), mask);
             }
             P::intersect(valid, scene, &ctx, &rh);
             for (int i = 0; i < N; ++i) {

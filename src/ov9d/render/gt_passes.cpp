@@ -8,27 +8,10 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/render/coverage.h"
+#include "ov9d/render/embree_ray.h"
 
 namespace ov9d {
 namespace {
-
-// A ray from the camera centre; tnear 0 and a mask selecting what it may hit.
-RTCRayHit make_ray(const Vec3& dir, unsigned mask) {
-    RTCRayHit rh;
-    rh.ray.org_x = rh.ray.org_y = rh.ray.org_z = 0.0f;
-    rh.ray.dir_x = static_cast<float>(dir.x());
-    rh.ray.dir_y = static_cast<float>(dir.y());
-    rh.ray.dir_z = static_cast<float>(dir.z());
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.time = 0.0f;
-    rh.ray.mask = mask;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    return rh;
-}
 
 // For amodal queries when several objects share a mask bit (> 30 objects): only hits on the
 // wanted instance count.
@@ -136,18 +119,8 @@ void trace_visible_block(const FrameScene& scene, const Camera& camera,
     for (int i = 0; i < 16; ++i) {
         const int x = x0 + (i & 3), y = y0 + (i >> 2);
         const Vec3 dir = camera_ray_dir(camera, x + 0.5, y + 0.5);
-        rh.ray.org_x[i] = rh.ray.org_y[i] = rh.ray.org_z[i] = 0.0f;
-        rh.ray.dir_x[i] = float(dir.x());
-        rh.ray.dir_y[i] = float(dir.y());
-        rh.ray.dir_z[i] = float(dir.z());
-        rh.ray.tnear[i] = 0.0f;
-        rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
-        rh.ray.time[i] = 0.0f;
-        rh.ray.mask[i] = kSolidMask;
-        rh.ray.id[i] = unsigned(i);
-        rh.ray.flags[i] = 0;
-        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        set_ray_lane(rh, i, Eigen::Vector3f::Zero(), dir.cast<float>(),
+                     std::numeric_limits<float>::infinity(), kSolidMask);
     }
     rtcIntersect16(valid, scene.scene(), ctx, &rh);
     for (int i = 0; i < 16; ++i) {
@@ -196,7 +169,10 @@ AmodalRow amodal_row(const FrameScene& scene, const Camera& camera, int g, int y
         const size_t p = inside ? size_t(y) * W + x : 0;
         bool covered = inside && obj->visible[p];
         if (!covered) {
-            RTCRay ray = make_ray(camera_ray_dir(camera, x + 0.5, y + 0.5), object_mask_bit(g)).ray;
+            RTCRay ray;
+            set_ray(ray, Eigen::Vector3f::Zero(),
+                    camera_ray_dir(camera, x + 0.5, y + 0.5).cast<float>(),
+                    std::numeric_limits<float>::infinity(), object_mask_bit(g));
             rtcOccluded1(scene.scene(), &fctx.context, &ray);
             covered = ray.tfar < 0;  // Embree marks an occluded ray with tfar = −inf
         }

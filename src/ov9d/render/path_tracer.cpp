@@ -10,6 +10,7 @@
 #include "ov9d/core/error.h"
 #include "ov9d/render/bsdf.h"
 #include "ov9d/render/coverage.h"
+#include "ov9d/render/embree_ray.h"
 #include "ov9d/render/gt_passes.h"
 #include "ov9d/render/sampler.h"
 #include "ov9d/render/shading.h"
@@ -22,21 +23,6 @@ constexpr int kTile = 16;
 double power_heuristic(double a, double b) {
     const double a2 = a * a, b2 = b * b;
     return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0;
-}
-
-void init_ray(RTCRay& r, const Vec3& org, const Vec3& dir, float tfar, unsigned mask) {
-    r.org_x = float(org.x());
-    r.org_y = float(org.y());
-    r.org_z = float(org.z());
-    r.dir_x = float(dir.x());
-    r.dir_y = float(dir.y());
-    r.dir_z = float(dir.z());
-    r.tnear = 0.0f;
-    r.tfar = tfar;
-    r.time = 0.0f;
-    r.mask = mask;
-    r.id = 0;
-    r.flags = 0;
 }
 
 // Moves a ray origin off the surface, to the side `dir` leaves towards: far enough that the float
@@ -120,11 +106,9 @@ class PathTracer {
     // asked (Cycles' lamps are invisible to them).
     RTCRayHit intersect(const PathState& path, int depth) const {
         const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
-        RTCRayHit rh;
-        init_ray(rh.ray, path.org, path.dir, std::numeric_limits<float>::infinity(),
-                 lights_seen ? kSolidMask | kLightMask : kSolidMask);
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCRayHit rh = ray_hit_query(path.org.cast<float>(), path.dir.cast<float>(),
+                                     std::numeric_limits<float>::infinity(),
+                                     lights_seen ? kSolidMask | kLightMask : kSolidMask);
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         rtcIntersect1(scene_.scene(), &ctx, &rh);
@@ -184,7 +168,7 @@ class PathTracer {
         const float tfar = std::isfinite(ls.distance)
                                ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
                                : std::numeric_limits<float>::infinity();
-        init_ray(shadow, o, ls.wi, tfar, kSolidMask);
+        set_ray(shadow, o.cast<float>(), ls.wi.cast<float>(), tfar, kSolidMask);
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         rtcOccluded1(scene_.scene(), &ctx, &shadow);
