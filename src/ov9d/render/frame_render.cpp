@@ -70,6 +70,7 @@ FrameImages render_frame(const EmbreeDevice& device, const FrameSetup& setup, co
     out.rgb_linear =
         render_rgb(scene, camera, lights, *setup.environment, setup.background, settings);
     out.timings.rgb_s = seconds_since(start);
+    out.dropped_samples = out.rgb_linear.dropped_samples;
 
     out.rgb8.width = camera.width;
     out.rgb8.height = camera.height;

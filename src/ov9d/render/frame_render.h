@@ -2,6 +2,7 @@
 // converted to what a dataset frame stores. A thin composition of render_gt and render_rgb.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ov9d/core/camera.h"
@@ -53,6 +54,9 @@ struct FrameImages {
     NocsMap nocs;                       // visible object's NOCS
     std::vector<ObjectImages> objects;  // by gt index
     FrameTimings timings;
+    // RGB samples that were not finite and counted as black (rgb_linear.dropped_samples, which
+    // also has the first such pixel): 0 in a healthy render; a dataset should report the rest.
+    std::int64_t dropped_samples = 0;
 };
 
 // Renders the ground truth and the RGB of `setup` seen by `camera` (K and size; the scene is

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
 #include "ov9d/render/bsdf.h"
 #include "ov9d/render/coverage.h"
 #include "ov9d/render/embree_ray.h"
@@ -58,6 +59,8 @@ class PathTracer {
                 return env_.radiance(dir);
         }
     }
+
+    int width() const { return cam_.width; }
 
     Rgb trace_background(int x, int y, PixelSampler& sampler) const {
         return background(camera_dir(x, y, sampler), x, y);
@@ -220,6 +223,70 @@ class PathTracer {
     const RenderSettings& settings_;
 };
 
+// Non-finite radiance samples of a tile, or of the whole frame once the tiles are merged.
+struct DroppedTally {
+    std::int64_t count = 0;
+    size_t first_pixel = std::numeric_limits<size_t>::max();  // row-major index
+    int first_sample = -1;
+
+    void add(size_t pixel, int sample, std::int64_t n = 1) {
+        if (count == 0 || pixel < first_pixel) {
+            first_pixel = pixel;
+            first_sample = sample;
+        }
+        count += n;
+    }
+    void merge(const DroppedTally& other) {
+        if (other.count > 0) add(other.first_pixel, other.first_sample, other.count);
+    }
+};
+
+// One pixel's estimate: the mean of its samples. A sample whose radiance is not finite (NaN or
+// infinite) is a bug or a broken asset, not noise: it counts as black, and is tallied so the
+// caller can report it.
+struct PixelRenderer {
+    PathTracer tracer;
+    std::vector<std::uint8_t> covered;  // by a projected bounding box, per pixel
+    bool background_exact;              // the background is known without sampling
+    const RenderSettings& settings;
+
+    Rgb render(int x, int y, DroppedTally* dropped) const {
+        const size_t p = size_t(y) * tracer.width() + x;
+        if (!covered[p] && background_exact) {
+            // Nothing but the background can be seen here: exact without sampling.
+            const Rgb bg = tracer.background(Vec3::UnitZ(), x, y);
+            if (bg.allFinite()) return bg;
+            dropped->add(p, 0, settings.spp);
+            return Rgb::Zero();
+        }
+        const PixelDimensionHashes hashes(
+            hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples), settings.frame_key,
+                       std::uint64_t(x), std::uint64_t(y)}));
+        Rgb sum = Rgb::Zero();
+        for (int s = 0; s < settings.spp; ++s) {
+            PixelSampler sampler(hashes, std::uint32_t(s));
+            // Uncovered pixels see the environment only: look it up, trace nothing.
+            const Rgb L =
+                covered[p] ? tracer.trace(x, y, sampler) : tracer.trace_background(x, y, sampler);
+            if (L.allFinite())
+                sum += L;
+            else
+                dropped->add(p, s);
+        }
+        return sum / float(settings.spp);
+    }
+};
+
+// One line per frame, however many samples were dropped.
+void warn_dropped(const RgbImage& img, int first_sample, std::int64_t samples) {
+    warn("render", std::to_string(img.dropped_samples) + " of " + std::to_string(samples) +
+                       " radiance samples were not finite (NaN or infinite) and were counted "
+                       "as black; the first at pixel (" +
+                       std::to_string(img.first_dropped_x) + ", " +
+                       std::to_string(img.first_dropped_y) + "), sample " +
+                       std::to_string(first_sample));
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> RgbImage::srgb8() const {
@@ -246,38 +313,31 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
     img.width = W;
     img.height = H;
     img.linear.assign(size_t(W) * H, Rgb::Zero());
-    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, true);
-    const PathTracer tracer(scene, camera, lights, environment, background, settings);
+    const PixelRenderer pixels{
+        PathTracer(scene, camera, lights, environment, background, settings),
+        projected_coverage(scene, camera, true),
+        background.kind != Background::Kind::Environment || environment.is_constant(), settings};
     const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
+    std::vector<DroppedTally> dropped(size_t(tiles_x) * tiles_y);
 
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
         for (int tile = range.begin(); tile != range.end(); ++tile) {
             const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
             for (int y = ty; y < std::min(H, ty + kTile); ++y)
-                for (int x = tx; x < std::min(W, tx + kTile); ++x) {
-                    const size_t p = size_t(y) * W + x;
-                    const std::uint64_t key =
-                        hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples),
-                                   settings.frame_key, std::uint64_t(x), std::uint64_t(y)});
-                    Rgb sum = Rgb::Zero();
-                    if (!covered[p] && (background.kind != Background::Kind::Environment ||
-                                        environment.is_constant())) {
-                        // Nothing but the background can be seen here: exact without sampling.
-                        img.linear[p] = tracer.background(Vec3::UnitZ(), x, y);
-                        continue;
-                    }
-                    const PixelDimensionHashes hashes(key);
-                    for (int s = 0; s < settings.spp; ++s) {
-                        PixelSampler sampler(hashes, std::uint32_t(s));
-                        // Uncovered pixels see the environment only: look it up, trace nothing.
-                        Rgb L = covered[p] ? tracer.trace(x, y, sampler)
-                                           : tracer.trace_background(x, y, sampler);
-                        if (L.allFinite()) sum += L;  // a NaN sample counts as black
-                    }
-                    img.linear[p] = sum / float(settings.spp);
-                }
+                for (int x = tx; x < std::min(W, tx + kTile); ++x)
+                    img.linear[size_t(y) * W + x] = pixels.render(x, y, &dropped[tile]);
         }
     });
+
+    // Tiles merge in a fixed order, so the count and the first pixel ignore the thread count.
+    DroppedTally total;
+    for (const DroppedTally& tile : dropped) total.merge(tile);
+    img.dropped_samples = total.count;
+    if (total.count > 0) {
+        img.first_dropped_x = int(total.first_pixel % size_t(W));
+        img.first_dropped_y = int(total.first_pixel / size_t(W));
+        warn_dropped(img, total.first_sample, std::int64_t(W) * H * settings.spp);
+    }
     return img;
 }
 

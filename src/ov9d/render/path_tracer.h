@@ -20,8 +20,8 @@ struct RenderSettings {
     int max_depth = 8;       // surface interactions per path
     int rr_start_depth = 3;  // Russian roulette from this bounce on
     std::uint64_t seed = 0;
-    std::uint64_t frame_key = 0;           // distinguishes frames that share a seed
-    float clamp_indirect = 0;  // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
+    std::uint64_t frame_key = 0;  // distinguishes frames that share a seed
+    float clamp_indirect = 0;     // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
     bool lights_visible_to_camera = true;  // false: rect lights only light, as Cycles' lamps
 };
 
@@ -37,6 +37,10 @@ struct RgbImage {
     int width = 0;
     int height = 0;
     std::vector<Rgb> linear;  // row-major, row 0 at the top
+    // Samples whose radiance was not finite (NaN or infinite), counted as black: a bug or a
+    // broken asset, never noise. render_rgb warns once per frame when there are any.
+    std::int64_t dropped_samples = 0;
+    int first_dropped_x = -1, first_dropped_y = -1;  // first such pixel in row-major order
 
     // 8-bit sRGB, 3 channels interleaved.
     std::vector<std::uint8_t> srgb8() const;
