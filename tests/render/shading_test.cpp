@@ -12,9 +12,9 @@ namespace {
 ShadingPoint shade_centre(const Mesh& mesh) {
     EmbreeDevice device;
     ShapeBvh shape(device, mesh);
-    auto hit = shape.refine_hit(Vec3(0, 0, 100), Vec3(0, 0, -1), 0, 0.3f, 0.3f, 100.0);
-    EXPECT_TRUE(hit.has_value());
-    return shade(shape, *hit, RigidTransform{});
+    const SurfaceHit hit = shape.refine_hit(Vec3(0, 0, 100), Vec3(0, 0, -1), 0, 0.3f, 0.3f, 100.0);
+    EXPECT_TRUE(hit.refined);
+    return shade(shape, hit, RigidTransform{});
 }
 
 TEST(Shading, MeshLabScanMtlIsARoughDielectricNotAMirror) {

@@ -76,27 +76,24 @@ struct BoxAccumulator {
 };
 
 // Pass 1, one pixel: the visible surface Embree found along the ray through the pixel centre
-// (camera-frame direction `dir`, z = 1), refined in double precision.
+// (camera-frame direction `dir`, z = 1), refined in double precision where that holds.
 void record_visible(const FrameScene& scene, int x, int y, const Vec3& dir, unsigned inst_id,
-                    unsigned prim, float u, float v, float tfar, const Vec3& ng_embree,
-                    GtImages* gt) {
+                    unsigned prim, float u, float v, float tfar, GtImages* gt) {
     const RenderInstance& inst = scene.instances()[inst_id];
     const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-    const Vec3 org_model = model_from_cam.t;  // the camera centre
-    const Vec3 dir_model = model_from_cam.R * dir;
-    auto hit = inst.shape->refine_hit(org_model, dir_model, int(prim), u, v, tfar);
+    // The ray from the camera centre, in the model frame.
+    const SurfaceHit hit =
+        inst.shape->refine_hit(model_from_cam.t, model_from_cam.R * dir, int(prim), u, v, tfar);
     const size_t p = gt->pixel(x, y);
-    const double t = hit ? hit->t : double(tfar);
-    gt->depth_mm[p] = static_cast<float>(t * dir.z());  // dir.z = 1: t is z
-    Vec3 n_cam = hit ? Vec3(inst.cam_from_model.R * hit->ng_model) : ng_embree.normalized();
+    gt->depth_mm[p] = static_cast<float>(hit.t * dir.z());  // dir.z = 1: t is z
+    Vec3 n_cam = inst.cam_from_model.R * hit.ng_model;
     if (n_cam.dot(dir) > 0) n_cam = -n_cam;
     gt->normal_cam[p] = n_cam.cast<float>();
     const int g = scene.gt_index(int(inst_id));
     if (g < 0) return;
     gt->gt_index[p] = g;
     const Vec3 size = inst.shape->bbox_max() - inst.shape->bbox_min();
-    const Vec3 p_model = hit ? hit->p_model : Vec3(org_model + t * dir_model);
-    gt->nocs[p] = nocs_of(p_model, size.norm());
+    gt->nocs[p] = nocs_of(hit.p_model, size.norm());
     gt->objects[g].visible[p] = 1;
     gt->objects[g].amodal[p] = 1;
 }
@@ -127,8 +124,7 @@ void trace_visible_block(const FrameScene& scene, const Camera& camera,
         if (!valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
         const int x = x0 + (i & 3), y = y0 + (i >> 2);
         record_visible(scene, x, y, camera_ray_dir(camera, x + 0.5, y + 0.5), rh.hit.instID[0][i],
-                       rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
-                       Vec3(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), gt);
+                       rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i], gt);
     }
 }
 

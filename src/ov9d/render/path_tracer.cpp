@@ -84,12 +84,13 @@ class PathTracer {
             const int inst_id = int(rh.hit.instID[0]);
             const RenderInstance& inst = scene_.instances()[inst_id];
             const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-            auto hit =
+            // A graze that double precision rejects continues the path on Embree's hit, as the
+            // GT pass sees the surface there too.
+            const SurfaceHit hit =
                 inst.shape->refine_hit(model_from_cam * path.org, model_from_cam.R * path.dir,
                                        int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
-            if (!hit) break;
-            const ShadingPoint sp = shade(*inst.shape, *hit, inst.cam_from_model);
-            if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, *hit, sp);
+            const ShadingPoint sp = shade(*inst.shape, hit, inst.cam_from_model);
+            if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, hit, sp);
             if (depth + 1 >= settings_.max_depth) break;
 
             const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);

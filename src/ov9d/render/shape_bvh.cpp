@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "ov9d/core/error.h"
 
@@ -107,68 +108,97 @@ const std::vector<Texture>& ShapeBvh::textures() const {
     return mesh_ ? mesh_->textures : no_textures();
 }
 
-std::optional<SurfaceHit> ShapeBvh::refine_hit(const Vec3& o, const Vec3& d, int prim, float u,
-                                               float v, double t_hint) const {
-    SurfaceHit hit;
-    hit.prim = prim;
-    if (!mesh_) {
-        // |o + t d|² = r²: the nearer root in front of the origin, in double precision.
-        const double a = d.squaredNorm(), b = o.dot(d),
-                     c = o.squaredNorm() - radius_mm_ * radius_mm_;
-        const double disc = b * b - a * c;
-        if (disc < 0) return std::nullopt;
-        const double sq = std::sqrt(disc);
-        // Numerically stable roots: q = −(b + sign(b)·√disc).
-        const double q = -(b + std::copysign(sq, b));
-        double t0 = q / a, t1 = c / q;
-        if (t0 > t1) std::swap(t0, t1);
-        double t = t0 > 0 ? t0 : t1;
-        if (!(t > 0)) return std::nullopt;
-        hit.t = t;
-        hit.p_model = o + t * d;
-        hit.ng_model = hit.p_model.normalized();
-        hit.ns_model = hit.ng_model;
-        // Spherical UVs, for completeness: u around z, v from the pole.
-        const Vec3& n = hit.ng_model;
-        hit.uv = Eigen::Vector2f(float(0.5 + std::atan2(n.y(), n.x()) / (2 * M_PI)),
-                                 float(std::acos(std::clamp(n.z(), -1.0, 1.0)) / M_PI));
-        hit.dpdu_model = Vec3(-n.y(), n.x(), 0.0);
-        hit.dpdv_model = n.cross(hit.dpdu_model);
-        hit.material = 0;
-        return hit;
-    }
+namespace {
 
+// Where a ray meets a triangle plane, in double precision.
+struct TriangleHit {
+    double b1, b2, t;
+};
+
+// Möller–Trumbore in double; nullopt where it puts the hit behind the origin or nowhere (the
+// ray grazes the plane or starts on it). A near-parallel ray keeps Embree's answer.
+std::optional<TriangleHit> refine_triangle(const Vec3& o, const Vec3& d, const Vec3& p0,
+                                           const Vec3& e1, const Vec3& e2,
+                                           const TriangleHit& embree) {
+    const Vec3 pvec = d.cross(e2);
+    const double det = e1.dot(pvec);
+    if (!(std::abs(det) > 1e-300)) return embree;
+    const double inv = 1.0 / det;
+    const Vec3 tvec = o - p0;
+    const Vec3 qvec = tvec.cross(e1);
+    TriangleHit hit{tvec.dot(pvec) * inv, d.dot(qvec) * inv, e2.dot(qvec) * inv};
+    if (!(hit.t > 0) || !std::isfinite(hit.t)) return std::nullopt;
+    // Embree's watertight float test can accept an edge graze the double test rejects by a
+    // hair; clamp onto the triangle then, keeping the plane's exact t.
+    if (hit.b1 < 0 || hit.b2 < 0 || hit.b1 + hit.b2 > 1) {
+        hit.b1 = std::clamp(hit.b1, 0.0, 1.0);
+        hit.b2 = std::clamp(hit.b2, 0.0, 1.0 - hit.b1);
+    }
+    return hit;
+}
+
+// |o + t d|² = r²: the nearer root in front of the origin, in double precision; nullopt where
+// the double test misses (a graze) or finds the sphere behind.
+std::optional<double> refine_sphere(const Vec3& o, const Vec3& d, double radius) {
+    const double a = d.squaredNorm(), b = o.dot(d), c = o.squaredNorm() - radius * radius;
+    const double disc = b * b - a * c;
+    if (!(disc >= 0)) return std::nullopt;
+    const double sq = std::sqrt(disc);
+    // Numerically stable roots: q = −(b + sign(b)·√disc).
+    const double q = -(b + std::copysign(sq, b));
+    double t0 = q / a, t1 = c / q;
+    if (t0 > t1) std::swap(t0, t1);
+    const double t = t0 > 0 ? t0 : t1;
+    if (!(t > 0)) return std::nullopt;
+    return t;
+}
+
+}  // namespace
+
+SurfaceHit ShapeBvh::refine_hit(const Vec3& o, const Vec3& d, int prim, float u, float v,
+                                double t_hint) const {
+    return mesh_ ? triangle_hit(o, d, prim, u, v, t_hint) : sphere_hit(o, d, t_hint);
+}
+
+SurfaceHit ShapeBvh::sphere_hit(const Vec3& o, const Vec3& d, double t_hint) const {
+    SurfaceHit hit;
+    hit.prim = 0;
+    const std::optional<double> t = refine_sphere(o, d, radius_mm_);
+    hit.refined = t.has_value();
+    hit.t = t ? *t : t_hint;
+    hit.p_model = o + hit.t * d;
+    hit.ng_model = hit.p_model.normalized();
+    hit.ns_model = hit.ng_model;
+    // Spherical UVs, for completeness: u around z, v from the pole.
+    const Vec3& n = hit.ng_model;
+    hit.uv = Eigen::Vector2f(float(0.5 + std::atan2(n.y(), n.x()) / (2 * M_PI)),
+                             float(std::acos(std::clamp(n.z(), -1.0, 1.0)) / M_PI));
+    hit.dpdu_model = Vec3(-n.y(), n.x(), 0.0);
+    hit.dpdv_model = n.cross(hit.dpdu_model);
+    hit.material = 0;
+    return hit;
+}
+
+SurfaceHit ShapeBvh::triangle_hit(const Vec3& o, const Vec3& d, int prim, float u, float v,
+                                  double t_hint) const {
     const Eigen::Vector3i& tri = mesh_->triangles[prim];
     const Vec3 p0 = mesh_->positions[tri[0]].cast<double>();
     const Vec3 p1 = mesh_->positions[tri[1]].cast<double>();
     const Vec3 p2 = mesh_->positions[tri[2]].cast<double>();
     const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const TriangleHit embree{u, v, t_hint};
+    const std::optional<TriangleHit> refined = refine_triangle(o, d, p0, e1, e2, embree);
+    const TriangleHit& at = refined ? *refined : embree;
+    SurfaceHit hit;
+    hit.prim = prim;
+    hit.refined = refined.has_value();
+    hit.t = at.t;
+    hit.p_model = o + at.t * d;
     const Vec3 ng = e1.cross(e2);
-    double b1 = u, b2 = v, t = t_hint;
-    // Möller–Trumbore in double; fall back to Embree's barycentrics on a near-parallel ray.
-    const Vec3 pvec = d.cross(e2);
-    const double det = e1.dot(pvec);
-    if (std::abs(det) > 1e-300) {
-        const double inv = 1.0 / det;
-        const Vec3 tvec = o - p0;
-        const Vec3 qvec = tvec.cross(e1);
-        b1 = tvec.dot(pvec) * inv;
-        b2 = d.dot(qvec) * inv;
-        t = e2.dot(qvec) * inv;
-        // Embree's watertight float test can accept an edge graze the double test rejects by a
-        // hair; clamp onto the triangle then, keeping the plane's exact t.
-        if (b1 < 0 || b2 < 0 || b1 + b2 > 1) {
-            b1 = std::clamp(b1, 0.0, 1.0);
-            b2 = std::clamp(b2, 0.0, 1.0 - b1);
-        }
-    }
-    if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
-    const double b0 = 1.0 - b1 - b2;
-    hit.t = t;
-    hit.p_model = o + t * d;
     const double ng_len = ng.norm();
     hit.ng_model = ng_len > 0 ? Vec3(ng / ng_len) : Vec3::UnitZ();
     hit.ns_model = hit.ng_model;
+    const double b0 = 1.0 - at.b1 - at.b2, b1 = at.b1, b2 = at.b2;
     if (mesh_->has_normals()) {
         const Eigen::Vector3f* n = &mesh_->corner_normals[3 * size_t(prim)];
         Vec3 ns = b0 * n[0].cast<double>() + b1 * n[1].cast<double>() + b2 * n[2].cast<double>();

@@ -5,8 +5,6 @@
 
 #include <embree3/rtcore.h>
 
-#include <optional>
-
 #include "ov9d/core/transform.h"
 #include "ov9d/mesh/mesh.h"
 #include "ov9d/render/embree_device.h"
@@ -24,6 +22,7 @@ struct SurfaceHit {
     Vec3 dpdv_model = Vec3::Zero();
     int material = 0;  // index into materials()
     int prim = -1;
+    bool refined = true;  // false: t and barycentrics are Embree's float ones (a graze)
 };
 
 class ShapeBvh {
@@ -45,14 +44,18 @@ class ShapeBvh {
     const Vec3& bbox_min() const { return bbox_min_; }
     const Vec3& bbox_max() const { return bbox_max_; }
 
-    // The exact hit of the ray (model frame, double precision) on primitive `prim`, which Embree
-    // reported at about `t_hint`. Returns nullopt if the double-precision test misses (a graze
-    // Embree's float test caught): callers then keep Embree's float answer.
-    std::optional<SurfaceHit> refine_hit(const Vec3& org_model, const Vec3& dir_model, int prim,
-                                         float u, float v, double t_hint) const;
+    // The hit of the ray (model frame) on primitive `prim`, which Embree reported at t_hint with
+    // barycentrics (u, v): refined in double precision where the double test accepts it. A graze
+    // Embree's float test caught and the double test rejects keeps Embree's t, u and v (refined
+    // false): the surface is there to float precision, and every pass must see the same hit.
+    SurfaceHit refine_hit(const Vec3& org_model, const Vec3& dir_model, int prim, float u, float v,
+                          double t_hint) const;
 
   private:
     void finish(const EmbreeDevice& device);
+    SurfaceHit sphere_hit(const Vec3& o, const Vec3& d, double t_hint) const;
+    SurfaceHit triangle_hit(const Vec3& o, const Vec3& d, int prim, float u, float v,
+                            double t_hint) const;
 
     RTCScene scene_ = nullptr;
     const Mesh* mesh_ = nullptr;
