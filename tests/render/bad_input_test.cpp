@@ -21,10 +21,13 @@ void expect_all_finite(const GtImages& gt, const RgbImage& rgb) {
     for (const Rgb& c : rgb.linear) ASSERT_TRUE(c.allFinite());
 }
 
-void render_both(const Mesh& mesh, GtImages* gt, RgbImage* rgb) {
+const Mat3 kTilt = axis_angle(Vec3(1, 1, 0), 0.5);
+
+void render_both(const Mesh& mesh, GtImages* gt, RgbImage* rgb,
+                 const Vec3& position = Vec3(0, 0, 3000)) {
     EmbreeDevice device;
     ShapeBvh shape(device, mesh);
-    FrameScene scene(device, {{&shape, {axis_angle(Vec3(1, 1, 0), 0.5), Vec3(0, 0, 3000)}, false}});
+    FrameScene scene(device, {{&shape, {kTilt, position}, false}});
     const Environment env(Rgb(0.5f, 0.5f, 0.5f));
     const LightSet lights(scene, {{Vec3(0, -500, 1000), Rgb(1e6, 1e6, 1e6)}}, env);
     const Camera cam = test::small_camera(64, 48);
@@ -32,6 +35,7 @@ void render_both(const Mesh& mesh, GtImages* gt, RgbImage* rgb) {
     settings.spp = 4;
     *gt = render_gt(scene, cam);
     *rgb = render_rgb(scene, cam, lights, env, Background{}, settings);
+    EXPECT_EQ(rgb->dropped_samples, 0);
 }
 
 TEST(RenderBadInput, DegenerateTrianglesAndZeroAreaUvsStayFinite) {
@@ -62,11 +66,32 @@ TEST(RenderBadInput, DegenerateTrianglesAndZeroAreaUvsStayFinite) {
 }
 
 TEST(RenderBadInput, HugeAndTinyCoordinatesStayFinite) {
-    Mesh m = test::square_mesh(1e-3);  // a micrometre square far away: rarely hit, never NaN
+    // A micrometre square 300 mm away, 3·10⁵ times its size: centred on the ray through the
+    // centre of pixel (40, 20), so that pixel alone sees it (a pixel spans 1.1 mm there),
+    // exactly at depth 300 mm (the ray meets its plane at its centre, whatever the tilt).
+    const Camera cam = test::small_camera(64, 48);
+    const int x0 = 40, y0 = 20;
+    const Vec3 centre = 300.0 * camera_ray_dir(cam, x0 + 0.5, y0 + 0.5);
+    Mesh m = test::square_mesh(1e-3);
     GtImages gt;
     RgbImage rgb;
-    render_both(m, &gt, &rgb);
+    render_both(m, &gt, &rgb, centre);
     expect_all_finite(gt, rgb);
+    for (int y = 0; y < cam.height; ++y)
+        for (int x = 0; x < cam.width; ++x) {
+            const size_t p = gt.pixel(x, y);
+            const bool seen = x == x0 && y == y0;
+            ASSERT_EQ(gt.gt_index[p], seen ? 0 : -1) << x << "," << y;
+            ASSERT_EQ(gt.objects[0].amodal[p], seen ? 1 : 0) << x << "," << y;
+            ASSERT_EQ(gt.objects[0].visible[p], seen ? 1 : 0) << x << "," << y;
+        }
+    const size_t p = gt.pixel(x0, y0);
+    EXPECT_FLOAT_EQ(gt.depth_mm[p], 300.0f);
+    EXPECT_NEAR(gt.normal_cam[p].cast<double>().dot(kTilt.col(2)), -1.0, 1e-6);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(gt.nocs[p][k], 0.5f, 1e-6);  // the bbox centre
+    EXPECT_EQ(gt.objects[0].px_count_all, 1);
+    EXPECT_EQ(gt.objects[0].px_count_visib, 1);
+
     Mesh big = test::square_mesh(1e7);
     render_both(big, &gt, &rgb);
     expect_all_finite(gt, rgb);

@@ -1,14 +1,20 @@
-// The RGB pass: energy conservation (white furnace), determinism, convergence, no NaN.
+// The RGB pass: energy conservation (white furnace), determinism, convergence, and non-finite
+// samples counted rather than hidden.
 #include "ov9d/render/path_tracer.h"
 
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "ov9d/core/log.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/frame_scene.h"
+#include "ov9d/render/gt_passes.h"
 #include "ov9d/render/shape_bvh.h"
 #include "render_test_util.h"
 
@@ -132,9 +138,104 @@ TEST(PathTracer, RmseFallsAtLeastAsOneOverSqrtSpp) {
     EXPECT_GT(e16 / e64, 1.6) << e16 << " " << e64;
 }
 
-TEST(PathTracer, NoNanOrInfPixels) {
+TEST(PathTracer, NoSampleOfAHealthySceneIsDropped) {
     RgbImage img = small_scene(4, 3, 2);
+    EXPECT_EQ(img.dropped_samples, 0);
+    EXPECT_EQ(img.first_dropped_x, -1);
+    EXPECT_EQ(img.first_dropped_y, -1);
     for (const Rgb& c : img.linear) ASSERT_TRUE(c.allFinite());
+}
+
+// Collects the log lines of its lifetime.
+struct LogLines {
+    std::vector<std::string> lines;
+    LogSink previous;
+    LogLines() {
+        previous = set_log_sink([this](const std::string& line) { lines.push_back(line); });
+    }
+    ~LogLines() { set_log_sink(previous); }
+};
+
+constexpr float kEnvironment = 0.5f;
+
+// An analytic sphere with infinite emission (legal in Material) in a constant environment:
+// every sample whose camera ray meets it carries infinite radiance; every other sample sees the
+// environment alone, exactly kEnvironment. Spheres are no next-event lights, so nothing else
+// is touched.
+RgbImage infinite_emitter(const Vec3& centre, double radius, int spp, int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    EmbreeDevice device;
+    Material hot;
+    hot.emission = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+    ShapeBvh sphere(device, radius, hot);
+    FrameScene scene(device, {{&sphere, {Mat3::Identity(), centre}, false}});
+    Environment env(Rgb::Constant(kEnvironment));
+    LightSet lights(scene, {}, env);
+    RenderSettings settings;
+    settings.spp = spp;
+    return render_rgb(scene, test::small_camera(64, 48), lights, env, Background{}, settings);
+}
+
+TEST(PathTracer, NonFiniteSamplesAreDroppedCountedAndWarnedOnce) {
+    const int spp = 8;
+    const Vec3 centre(10, -5, 400);
+    const double radius = 60;
+    LogLines log;
+    const RgbImage img = infinite_emitter(centre, radius, spp, 2);
+    const Camera cam = test::small_camera(64, 48);
+    auto meets_sphere = [&](double px, double py) {
+        return test::ray_sphere(Vec3::Zero(), camera_ray_dir(cam, px, py), centre, radius) > 0;
+    };
+    // A pixel's samples are each black (dropped) or kEnvironment, so the image tells how many
+    // each pixel dropped; they must add up to the count, and the first is the reported one.
+    std::int64_t from_pixels = 0, inside = 0, first = -1;
+    for (int y = 0; y < cam.height; ++y)
+        for (int x = 0; x < cam.width; ++x) {
+            const Rgb& c = img.linear[size_t(y) * cam.width + x];
+            ASSERT_TRUE(c.allFinite()) << x << "," << y;
+            const double kept = c.x() / kEnvironment * spp;
+            ASSERT_EQ(kept, std::round(kept)) << x << "," << y;
+            const int dropped = spp - int(kept);
+            from_pixels += dropped;
+            if (dropped > 0 && first < 0) first = std::int64_t(y) * cam.width + x;
+            // The silhouette is convex: a pixel whose corners all meet the sphere is all inside.
+            if (meets_sphere(x, y) && meets_sphere(x + 1, y) && meets_sphere(x, y + 1) &&
+                meets_sphere(x + 1, y + 1)) {
+                EXPECT_EQ(dropped, spp) << x << "," << y;
+                ++inside;
+            }
+        }
+    EXPECT_GT(inside, 100);
+    EXPECT_EQ(img.dropped_samples, from_pixels);
+    EXPECT_GE(img.dropped_samples, inside * spp);
+    EXPECT_EQ(std::int64_t(img.first_dropped_y) * cam.width + img.first_dropped_x, first);
+    // One warning for the frame, naming the count and the first pixel.
+    ASSERT_EQ(log.lines.size(), 1u);
+    EXPECT_NE(log.lines[0].find(std::to_string(img.dropped_samples) + " of " +
+                                std::to_string(cam.width * cam.height * spp)),
+              std::string::npos)
+        << log.lines[0];
+    EXPECT_NE(log.lines[0].find("pixel (" + std::to_string(img.first_dropped_x) + ", " +
+                                std::to_string(img.first_dropped_y) + ")"),
+              std::string::npos)
+        << log.lines[0];
+
+    // The count and the first pixel do not depend on the thread count.
+    const RgbImage one_thread = infinite_emitter(centre, radius, spp, 1);
+    EXPECT_EQ(one_thread.dropped_samples, img.dropped_samples);
+    EXPECT_EQ(one_thread.first_dropped_x, img.first_dropped_x);
+    EXPECT_EQ(one_thread.first_dropped_y, img.first_dropped_y);
+}
+
+TEST(PathTracer, InsideAnInfiniteEmitterEverySampleIsDropped) {
+    LogLines log;
+    const RgbImage img = infinite_emitter(Vec3::Zero(), 1000, 4, 2);
+    EXPECT_EQ(img.dropped_samples, 64 * 48 * 4);
+    EXPECT_EQ(img.first_dropped_x, 0);
+    EXPECT_EQ(img.first_dropped_y, 0);
+    for (const Rgb& c : img.linear) ASSERT_EQ(c, Rgb::Zero());
+    ASSERT_EQ(log.lines.size(), 1u);
+    EXPECT_NE(log.lines[0].find("pixel (0, 0), sample 0"), std::string::npos) << log.lines[0];
 }
 
 }  // namespace
