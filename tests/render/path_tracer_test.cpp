@@ -238,5 +238,24 @@ TEST(PathTracer, InsideAnInfiniteEmitterEverySampleIsDropped) {
     EXPECT_NE(log.lines[0].find("pixel (0, 0), sample 0"), std::string::npos) << log.lines[0];
 }
 
+TEST(PathTracer, ANonFiniteExactBackgroundDropsEverySampleOfItsPixels) {
+    LogLines log;
+    EmbreeDevice device;
+    ShapeBvh sphere(device, 10.0, Material{});
+    // Out of the frame: every pixel is the background, known without sampling.
+    FrameScene scene(device, {{&sphere, {Mat3::Identity(), Vec3(5000, 0, 100)}, false}});
+    const Environment env(Rgb(0.5f, 0.5f, 0.5f));
+    const LightSet lights(scene, {}, env);
+    Background bg;
+    bg.kind = Background::Kind::Constant;
+    bg.color = Rgb(1, std::numeric_limits<float>::infinity(), 1);
+    RenderSettings settings;
+    settings.spp = 4;
+    const RgbImage img = render_rgb(scene, test::small_camera(64, 48), lights, env, bg, settings);
+    EXPECT_EQ(img.dropped_samples, 64 * 48 * 4);
+    for (const Rgb& c : img.linear) ASSERT_EQ(c, Rgb::Zero());
+    EXPECT_EQ(log.lines.size(), 1u);
+}
+
 }  // namespace
 }  // namespace ov9d
