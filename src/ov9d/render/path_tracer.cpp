@@ -8,8 +8,10 @@
 #include <limits>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
 #include "ov9d/render/bsdf.h"
 #include "ov9d/render/coverage.h"
+#include "ov9d/render/embree_ray.h"
 #include "ov9d/render/gt_passes.h"
 #include "ov9d/render/sampler.h"
 #include "ov9d/render/shading.h"
@@ -24,27 +26,21 @@ double power_heuristic(double a, double b) {
     return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0;
 }
 
-void init_ray(RTCRay& r, const Vec3& org, const Vec3& dir, float tfar, unsigned mask) {
-    r.org_x = float(org.x());
-    r.org_y = float(org.y());
-    r.org_z = float(org.z());
-    r.dir_x = float(dir.x());
-    r.dir_y = float(dir.y());
-    r.dir_z = float(dir.z());
-    r.tnear = 0.0f;
-    r.tfar = tfar;
-    r.time = 0.0f;
-    r.mask = mask;
-    r.id = 0;
-    r.flags = 0;
-}
-
 // Moves a ray origin off the surface, to the side `dir` leaves towards: far enough that the float
 // traversal cannot re-hit the surface, small against any object in mm.
 Vec3 offset_origin(const Vec3& p, const Vec3& ng, const Vec3& dir) {
     const double eps = 1e-5 * (p.cwiseAbs().maxCoeff() + 1.0);
     return p + (ng.dot(dir) >= 0 ? eps : -eps) * ng;
 }
+
+// What a path carries from one vertex to the next.
+struct PathState {
+    Vec3 org = Vec3::Zero();  // camera frame, mm
+    Vec3 dir;                 // unit
+    Rgb beta = Rgb::Ones();   // throughput
+    double prev_pdf = 0.0;    // solid-angle pdf of the BSDF sample that led here; 0 at the camera
+    Vec3 prev_p = Vec3::Zero();
+};
 
 class PathTracer {
   public:
@@ -64,6 +60,152 @@ class PathTracer {
         }
     }
 
+    int width() const { return cam_.width; }
+
+    Rgb trace_background(int x, int y, PixelSampler& sampler) const {
+        return background(camera_dir(x, y, sampler), x, y);
+    }
+
+    // One sample of the radiance arriving through pixel (x, y).
+    Rgb trace(int x, int y, PixelSampler& sampler) const {
+        PathState path;
+        path.dir = camera_dir(x, y, sampler);
+        Rgb L = Rgb::Zero();
+        for (int depth = 0;; ++depth) {
+            const RTCRayHit rh = intersect(path, depth);
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                L += escaped(path, depth, x, y);
+                break;
+            }
+            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
+                L += rect_light_seen(path, depth, rh);
+                break;
+            }
+            const int inst_id = int(rh.hit.instID[0]);
+            const RenderInstance& inst = scene_.instances()[inst_id];
+            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
+            // A graze that double precision rejects continues the path on Embree's hit, as the
+            // GT pass sees the surface there too.
+            const SurfaceHit hit =
+                inst.shape->refine_hit(model_from_cam * path.org, model_from_cam.R * path.dir,
+                                       int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
+            const ShadingPoint sp = shade(*inst.shape, hit, inst.cam_from_model);
+            if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, hit, sp);
+            if (depth + 1 >= settings_.max_depth) break;
+
+            const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);
+            L += clamped(sample_ld(sp, bsdf, path.beta, sampler), depth);
+            if (!sample_next_vertex(bsdf, sp, depth, sampler, &path)) break;
+        }
+        return L;
+    }
+
+  private:
+    Vec3 camera_dir(int x, int y, PixelSampler& sampler) const {
+        const Vec2 jitter = sampler.next_2d();
+        return camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
+    }
+
+    // The closest surface along the path's next segment. Camera rays see rect lights only if
+    // asked (Cycles' lamps are invisible to them).
+    RTCRayHit intersect(const PathState& path, int depth) const {
+        const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
+        RTCRayHit rh = ray_hit_query(path.org.cast<float>(), path.dir.cast<float>(),
+                                     std::numeric_limits<float>::infinity(),
+                                     lights_seen ? kSolidMask | kLightMask : kSolidMask);
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect1(scene_.scene(), &ctx, &rh);
+        return rh;
+    }
+
+    // MIS weight of light that BSDF sampling found; the camera ray had no light sampling to
+    // compete with (prev_pdf 0), and takes it all.
+    static double bsdf_sampled_weight(const PathState& path, double light_pdf) {
+        return path.prev_pdf > 0 ? power_heuristic(path.prev_pdf, light_pdf) : 1.0;
+    }
+
+    // A path that left the scene: the background for camera rays, the environment after.
+    Rgb escaped(const PathState& path, int depth, int x, int y) const {
+        if (depth == 0) return background(path.dir, x, y);
+        const double w = bsdf_sampled_weight(path, lights_.pdf_environment(path.dir));
+        return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth);
+    }
+
+    Rgb rect_light_seen(const PathState& path, int depth, const RTCRayHit& rh) const {
+        const int rect = int(rh.hit.geomID - scene_.first_light_geom());
+        const Rgb Le = lights_.rect_radiance(rect, path.dir);
+        const double w =
+            bsdf_sampled_weight(path, lights_.pdf_rect(rect, path.prev_p, path.dir, rh.ray.tfar));
+        return clamped(path.beta.cwiseProduct(Le) * float(w), depth);
+    }
+
+    Rgb emission_seen(const PathState& path, int depth, int inst_id, const SurfaceHit& hit,
+                      const ShadingPoint& sp) const {
+        const double w = bsdf_sampled_weight(
+            path, lights_.pdf_emissive(inst_id, hit.prim, path.prev_p, path.dir, hit.t, sp.ng));
+        return clamped(path.beta.cwiseProduct(sp.emission) * float(w), depth);
+    }
+
+    // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
+    // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products, and always
+    // draws the same two sampler dimensions.
+    Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta,
+                  PixelSampler& sampler) const {
+        const double u_light = sampler.next_1d();
+        const Vec2 u_light2 = sampler.next_2d();
+        LightSample ls;
+        if (!lights_.sample(sp.p, u_light, u_light2, &ls)) return Rgb::Zero();
+        const Rgb f = bsdf.eval(ls.wi);
+        if (!(f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0)) return Rgb::Zero();
+        if (!unoccluded(sp, ls)) return Rgb::Zero();
+        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
+        return beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
+    }
+
+    // Whether the light sample is visible from the shading point.
+    bool unoccluded(const ShadingPoint& sp, const LightSample& ls) const {
+        RTCRay shadow;
+        const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
+        // Stop short of the light's own surface (an emissive mesh is solid), measured from the
+        // offset origin, which sits nearer the light than sp.p.
+        const float tfar = std::isfinite(ls.distance)
+                               ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
+                               : std::numeric_limits<float>::infinity();
+        set_ray(shadow, o.cast<float>(), ls.wi.cast<float>(), tfar, kSolidMask);
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcOccluded1(scene_.scene(), &ctx, &shadow);
+        return shadow.tfar >= 0;  // Embree marks an occluded ray with tfar = −inf
+    }
+
+    // Samples the BSDF for the path's next direction and applies Russian roulette; false ends
+    // the path. Draws three sampler dimensions whatever happens.
+    bool sample_next_vertex(const Bsdf& bsdf, const ShadingPoint& sp, int depth,
+                            PixelSampler& sampler, PathState* path) const {
+        const double u_lobe = sampler.next_1d();
+        const Vec2 u_dir = sampler.next_2d();
+        const double u_rr = sampler.next_1d();
+        BsdfSample bs;
+        if (!bsdf.sample(u_lobe, u_dir, &bs)) return false;
+        path->beta = path->beta.cwiseProduct(bs.weight);
+        path->prev_pdf = bs.pdf;
+        path->prev_p = sp.p;
+        path->org = offset_origin(sp.p, sp.ng, bs.wi);
+        path->dir = bs.wi;
+        if (depth + 1 >= settings_.rr_start_depth && !survives_roulette(u_rr, &path->beta))
+            return false;
+        return path->beta.allFinite() && path->beta.maxCoeff() > 0;
+    }
+
+    // Ends dim paths with probability 1 − max(beta) (at most 0.95), and reweights survivors.
+    static bool survives_roulette(double u_rr, Rgb* beta) {
+        const float q = std::max(0.05f, 1.0f - beta->maxCoeff());
+        if (u_rr < q) return false;
+        *beta /= (1.0f - q);
+        return true;
+    }
+
     // Cycles' "clamp indirect": a contribution of a path that has bounced (`bounces` ≥ 1) is
     // scaled down so its channels sum to at most the limit. Biased, but it tames the fireflies
     // of small bright lights seen through a bounce; 0 turns it off.
@@ -74,121 +216,6 @@ class PathTracer {
                                               : contribution;
     }
 
-    Rgb trace_background(int x, int y, PixelSampler& sampler) const {
-        const Vec2 jitter = sampler.next_2d();
-        return background(camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized(), x, y);
-    }
-
-    Rgb trace(int x, int y, PixelSampler& sampler) const {
-        const Vec2 jitter = sampler.next_2d();
-        Vec3 dir = camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
-        Vec3 org = Vec3::Zero();
-        Rgb L = Rgb::Zero(), beta = Rgb::Ones();
-        double prev_pdf = 0.0;
-        Vec3 prev_p = Vec3::Zero();
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-
-        for (int depth = 0;; ++depth) {
-            RTCRayHit rh;
-            // Camera rays see rect lights only if asked (Cycles' lamps are invisible to them).
-            const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
-            init_ray(rh.ray, org, dir, std::numeric_limits<float>::infinity(),
-                     lights_seen ? kSolidMask | kLightMask : kSolidMask);
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(scene_.scene(), &ctx, &rh);
-
-            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-                if (depth == 0) {
-                    L += background(dir, x, y);
-                } else {
-                    const double w = prev_pdf > 0
-                                         ? power_heuristic(prev_pdf, lights_.pdf_environment(dir))
-                                         : 1.0;
-                    L += clamped(beta.cwiseProduct(env_.radiance(dir)) * float(w), depth);
-                }
-                break;
-            }
-            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {  // a rectangle light
-                const int rect = int(rh.hit.geomID - scene_.first_light_geom());
-                const Rgb Le = lights_.rect_radiance(rect, dir);
-                const double w = depth == 0 || prev_pdf <= 0
-                                     ? 1.0
-                                     : power_heuristic(prev_pdf, lights_.pdf_rect(rect, prev_p, dir,
-                                                                                  rh.ray.tfar));
-                L += clamped(beta.cwiseProduct(Le) * float(w), depth);
-                break;
-            }
-
-            const int inst_id = int(rh.hit.instID[0]);
-            const RenderInstance& inst = scene_.instances()[inst_id];
-            const RigidTransform model_from_cam = inst.cam_from_model.inverse();
-            auto hit = inst.shape->refine_hit(model_from_cam * org, model_from_cam.R * dir,
-                                              int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
-            if (!hit) break;
-            const ShadingPoint sp = shade(*inst.shape, *hit, inst.cam_from_model);
-
-            if (sp.emission.maxCoeff() > 0) {
-                const double w =
-                    depth == 0 || prev_pdf <= 0
-                        ? 1.0
-                        : power_heuristic(prev_pdf, lights_.pdf_emissive(inst_id, hit->prim, prev_p,
-                                                                         dir, hit->t, sp.ng));
-                L += clamped(beta.cwiseProduct(sp.emission) * float(w), depth);
-            }
-            if (depth + 1 >= settings_.max_depth) break;
-
-            const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -dir);
-
-            // Next-event estimation.
-            const double u_light = sampler.next_1d();
-            const Vec2 u_light2 = sampler.next_2d();
-            LightSample ls;
-            if (lights_.sample(sp.p, u_light, u_light2, &ls)) {
-                const Rgb f = bsdf.eval(ls.wi);
-                if (f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0) {
-                    RTCRay shadow;
-                    const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
-                    // Stop short of the light's own surface (an emissive mesh is solid), measured
-                    // from the offset origin, which sits nearer the light than sp.p.
-                    const float tfar =
-                        std::isfinite(ls.distance)
-                            ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
-                            : std::numeric_limits<float>::infinity();
-                    init_ray(shadow, o, ls.wi, tfar, kSolidMask);
-                    rtcOccluded1(scene_.scene(), &ctx, &shadow);
-                    if (shadow.tfar >= 0) {
-                        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
-                        L += clamped(
-                            beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf),
-                            depth);
-                    }
-                }
-            }
-
-            // Continue the path by sampling the BSDF.
-            const double u_lobe = sampler.next_1d();
-            const Vec2 u_dir = sampler.next_2d();
-            const double u_rr = sampler.next_1d();
-            BsdfSample bs;
-            if (!bsdf.sample(u_lobe, u_dir, &bs)) break;
-            beta = beta.cwiseProduct(bs.weight);
-            prev_pdf = bs.pdf;
-            prev_p = sp.p;
-            org = offset_origin(sp.p, sp.ng, bs.wi);
-            dir = bs.wi;
-            if (depth + 1 >= settings_.rr_start_depth) {
-                const float q = std::max(0.05f, 1.0f - beta.maxCoeff());
-                if (u_rr < q) break;
-                beta /= (1.0f - q);
-            }
-            if (!beta.allFinite() || beta.maxCoeff() <= 0) break;
-        }
-        return L;
-    }
-
-  private:
     const FrameScene& scene_;
     const Camera& cam_;
     const LightSet& lights_;
@@ -196,6 +223,70 @@ class PathTracer {
     const Background& bg_;
     const RenderSettings& settings_;
 };
+
+// Non-finite radiance samples of a tile, or of the whole frame once the tiles are merged.
+struct DroppedTally {
+    std::int64_t count = 0;
+    size_t first_pixel = std::numeric_limits<size_t>::max();  // row-major index
+    int first_sample = -1;
+
+    void add(size_t pixel, int sample, std::int64_t n = 1) {
+        if (count == 0 || pixel < first_pixel) {
+            first_pixel = pixel;
+            first_sample = sample;
+        }
+        count += n;
+    }
+    void merge(const DroppedTally& other) {
+        if (other.count > 0) add(other.first_pixel, other.first_sample, other.count);
+    }
+};
+
+// One pixel's estimate: the mean of its samples. A sample whose radiance is not finite (NaN or
+// infinite) is a bug or a broken asset, not noise: it counts as black, and is tallied so the
+// caller can report it.
+struct PixelRenderer {
+    PathTracer tracer;
+    std::vector<std::uint8_t> covered;  // by a projected bounding box, per pixel
+    bool background_exact;              // the background is known without sampling
+    const RenderSettings& settings;
+
+    Rgb render(int x, int y, DroppedTally* dropped) const {
+        const size_t p = size_t(y) * tracer.width() + x;
+        if (!covered[p] && background_exact) {
+            // Nothing but the background can be seen here: exact without sampling.
+            const Rgb bg = tracer.background(Vec3::UnitZ(), x, y);
+            if (bg.allFinite()) return bg;
+            dropped->add(p, 0, settings.spp);
+            return Rgb::Zero();
+        }
+        const PixelDimensionHashes hashes(
+            hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples), settings.frame_key,
+                       std::uint64_t(x), std::uint64_t(y)}));
+        Rgb sum = Rgb::Zero();
+        for (int s = 0; s < settings.spp; ++s) {
+            PixelSampler sampler(hashes, std::uint32_t(s));
+            // Uncovered pixels see the environment only: look it up, trace nothing.
+            const Rgb L =
+                covered[p] ? tracer.trace(x, y, sampler) : tracer.trace_background(x, y, sampler);
+            if (L.allFinite())
+                sum += L;
+            else
+                dropped->add(p, s);
+        }
+        return sum / float(settings.spp);
+    }
+};
+
+// One line per frame, however many samples were dropped.
+void warn_dropped(const RgbImage& img, int first_sample, std::int64_t samples) {
+    warn("render", std::to_string(img.dropped_samples) + " of " + std::to_string(samples) +
+                       " radiance samples were not finite (NaN or infinite) and were counted "
+                       "as black; the first at pixel (" +
+                       std::to_string(img.first_dropped_x) + ", " +
+                       std::to_string(img.first_dropped_y) + "), sample " +
+                       std::to_string(first_sample));
+}
 
 }  // namespace
 
@@ -223,38 +314,31 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
     img.width = W;
     img.height = H;
     img.linear.assign(size_t(W) * H, Rgb::Zero());
-    const std::vector<std::uint8_t> covered = projected_coverage(scene, camera, true);
-    const PathTracer tracer(scene, camera, lights, environment, background, settings);
+    const PixelRenderer pixels{
+        PathTracer(scene, camera, lights, environment, background, settings),
+        projected_coverage(scene, camera, true),
+        background.kind != Background::Kind::Environment || environment.is_constant(), settings};
     const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
+    std::vector<DroppedTally> dropped(size_t(tiles_x) * tiles_y);
 
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
         for (int tile = range.begin(); tile != range.end(); ++tile) {
             const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
             for (int y = ty; y < std::min(H, ty + kTile); ++y)
-                for (int x = tx; x < std::min(W, tx + kTile); ++x) {
-                    const size_t p = size_t(y) * W + x;
-                    const std::uint64_t key =
-                        hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples),
-                                   settings.frame_key, std::uint64_t(x), std::uint64_t(y)});
-                    Rgb sum = Rgb::Zero();
-                    if (!covered[p] && (background.kind != Background::Kind::Environment ||
-                                        environment.is_constant())) {
-                        // Nothing but the background can be seen here: exact without sampling.
-                        img.linear[p] = tracer.background(Vec3::UnitZ(), x, y);
-                        continue;
-                    }
-                    const PixelDimensionHashes hashes(key);
-                    for (int s = 0; s < settings.spp; ++s) {
-                        PixelSampler sampler(hashes, std::uint32_t(s));
-                        // Uncovered pixels see the environment only: look it up, trace nothing.
-                        Rgb L = covered[p] ? tracer.trace(x, y, sampler)
-                                           : tracer.trace_background(x, y, sampler);
-                        if (L.allFinite()) sum += L;  // a NaN sample counts as black
-                    }
-                    img.linear[p] = sum / float(settings.spp);
-                }
+                for (int x = tx; x < std::min(W, tx + kTile); ++x)
+                    img.linear[size_t(y) * W + x] = pixels.render(x, y, &dropped[tile]);
         }
     });
+
+    // Tiles merge in a fixed order, so the count and the first pixel ignore the thread count.
+    DroppedTally total;
+    for (const DroppedTally& tile : dropped) total.merge(tile);
+    img.dropped_samples = total.count;
+    if (total.count > 0) {
+        img.first_dropped_x = int(total.first_pixel % size_t(W));
+        img.first_dropped_y = int(total.first_pixel / size_t(W));
+        warn_dropped(img, total.first_sample, std::int64_t(W) * H * settings.spp);
+    }
     return img;
 }
 
