@@ -76,8 +76,8 @@ Errors errors_of(
     const std::map<std::tuple<std::string, int, int>, RenderedExamples::Truth>& truth) {
     Errors e;
     for (const Prediction& p : report.file.predictions) {
-        EXPECT_TRUE(p.fit.ok) << p.scene << " im " << p.im_id << ": " << p.fit.status;
-        if (!p.fit.ok) continue;
+        EXPECT_TRUE(p.fit.ok()) << p.scene << " im " << p.im_id << ": " << p.fit.detail;
+        if (!p.fit.ok()) continue;
         const auto& t = truth.at({p.scene, p.im_id, p.gt_index});
         ++e.instances;
         e.max_rot_deg =

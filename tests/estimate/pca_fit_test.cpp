@@ -31,7 +31,7 @@ TEST(FitPca, ElongatedBoxExactlyUpToItsSymmetry) {
     PcaOptions options;
     options.percentile = 0;
     const InstanceFit fit = fit_pca(box_surface(size, cam_from_model), options);
-    ASSERT_TRUE(fit.ok) << fit.status;
+    ASSERT_TRUE(fit.ok()) << fit.detail;
     EXPECT_LT((fit.pose.t - cam_from_model.t).norm(), 1e-9);
     EXPECT_LT((fit.pose.size - size).norm(), 1e-9);
     // R equals the truth up to the box's symmetries: diag(±1, ±1, ±1) with det +1.
@@ -51,7 +51,7 @@ TEST(FitPca, ALongTailFixesTheAxisSign) {
         points.emplace_back(i < 90 ? i * 0.1 : 9 + (i - 90) * 5.0, 0, 500);
     for (int i = 0; i < 20; ++i) points.emplace_back(10, 0.1 * i, 500 + 0.05 * i);
     const InstanceFit fit = fit_pca(points, PcaOptions{0});
-    ASSERT_TRUE(fit.ok);
+    ASSERT_TRUE(fit.ok());
     EXPECT_GT(fit.pose.R(0, 0), 0.99);
     EXPECT_NEAR(fit.pose.R.determinant(), 1.0, 1e-12);
 }
@@ -64,7 +64,7 @@ TEST(FitPca, PercentilesIgnoreStrayPoints) {
     PcaOptions options;
     options.percentile = 1;
     const InstanceFit fit = fit_pca(points, options);
-    ASSERT_TRUE(fit.ok);
+    ASSERT_TRUE(fit.ok());
     EXPECT_NEAR(fit.pose.size[0], 200, 5) << n;
 }
 
@@ -79,14 +79,19 @@ TEST(PercentileLinear, AgreesWithNumpy) {
 }
 
 TEST(FitPca, DegenerateInputsGiveAReason) {
-    EXPECT_EQ(fit_pca({}).status, "fewer than 3 points (0)");
-    EXPECT_EQ(fit_pca({Vec3(1, 2, 3), Vec3(2, 3, 4)}).status, "fewer than 3 points (2)");
+    auto expect_failure = [](const InstanceFit& fit, FitStatus status, const char* detail) {
+        EXPECT_FALSE(fit.ok());
+        EXPECT_EQ(fit.status, status);
+        EXPECT_EQ(fit.detail, detail);
+    };
+    expect_failure(fit_pca({}), FitStatus::TooFewPoints, "fewer than 3 points (0)");
+    expect_failure(fit_pca({Vec3(1, 2, 3), Vec3(2, 3, 4)}), FitStatus::TooFewPoints,
+                   "fewer than 3 points (2)");
     std::vector<Vec3> line;
     for (int i = 0; i < 10; ++i) line.emplace_back(i, 2 * i, 500);
-    EXPECT_EQ(fit_pca(line).status, "all points are collinear");
-    EXPECT_FALSE(fit_pca(line).ok);
+    expect_failure(fit_pca(line), FitStatus::DegeneratePoints, "all points are collinear");
     std::vector<Vec3> nan = {Vec3(1, 2, 3), Vec3(2, 3, 4), Vec3(NAN, 0, 1)};
-    EXPECT_EQ(fit_pca(nan).status, "non-finite points");
+    expect_failure(fit_pca(nan), FitStatus::DegeneratePoints, "non-finite points");
 }
 
 }  // namespace

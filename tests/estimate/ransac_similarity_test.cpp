@@ -67,7 +67,7 @@ TEST(RansacSimilarity, RejectsThirtyPercentGrossOutliersExactly) {
     Rng rng(77);
     RansacOptions options;
     const RansacResult r = ransac_similarity(c.src, c.dst, options, rng);
-    ASSERT_TRUE(r.ok) << r.status;
+    ASSERT_TRUE(r.ok()) << r.detail;
     EXPECT_NEAR(r.dst_from_src.s, kTruth.s, 1e-9 * kTruth.s);
     EXPECT_LT(rotation_error_deg(r.dst_from_src.R, kTruth.R), 1e-7);
     EXPECT_LT((r.dst_from_src.t - kTruth.t).norm(), 1e-7);
@@ -90,7 +90,7 @@ TEST(RansacSimilarity, NoisyInliersGiveAnUnbiasedFit) {
     for (Vec3& p : c.dst) p += Vec3(noise(gen), noise(gen), noise(gen));
     Rng rng(78);
     const RansacResult r = ransac_similarity(c.src, c.dst, RansacOptions{}, rng);
-    ASSERT_TRUE(r.ok);
+    ASSERT_TRUE(r.ok());
     EXPECT_LT(rotation_error_deg(r.dst_from_src.R, kTruth.R), 0.1);
     EXPECT_LT((r.dst_from_src.t - kTruth.t).norm(), 0.1);
     EXPECT_NEAR(r.dst_from_src.s, kTruth.s, 0.001 * kTruth.s);
@@ -121,9 +121,10 @@ TEST(RansacSimilarity, AllOutliersFindsNoModelWithinItsBudget) {
     options.max_iterations = 200;
     Rng rng(1);
     const RansacResult r = ransac_similarity(src, dst, options, rng);
-    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.ok());
     EXPECT_EQ(r.iterations, 200);
-    EXPECT_NE(r.status.find("no model with 3 inliers"), std::string::npos) << r.status;
+    EXPECT_EQ(r.status, FitStatus::NoConsensus);
+    EXPECT_EQ(r.detail, "RANSAC found no model with 3 inliers in 200 samples");
 }
 
 TEST(RansacIterationsNeeded, MatchesTheTextbookFormula) {
@@ -152,7 +153,7 @@ TEST(FitNocs, PosesAnObjectFromItsNocsAndGivesItsSize) {
                 cam.push_back(cam_from_model * p);
             }
     const InstanceFit fit = fit_nocs(nocs, cam, RansacOptions{}, 42);
-    ASSERT_TRUE(fit.ok) << fit.status;
+    ASSERT_TRUE(fit.ok()) << fit.detail;
     EXPECT_LT(rotation_error_deg(fit.pose.R, cam_from_model.R), 1e-7);
     EXPECT_LT((fit.pose.t - cam_from_model.t).norm(), 1e-7);
     EXPECT_LT((fit.pose.size - size).norm(), 1e-7);
@@ -163,8 +164,10 @@ TEST(FitNocs, PosesAnObjectFromItsNocsAndGivesItsSize) {
 TEST(FitNocs, DegenerateInputsGiveAReasonNotAPose) {
     const std::vector<Vec3> two = {Vec3(0.1, 0.2, 0.3), Vec3(0.4, 0.5, 0.6)};
     const InstanceFit few = fit_nocs(two, two, RansacOptions{}, 1);
-    EXPECT_FALSE(few.ok);
-    EXPECT_EQ(few.status, "fewer than 3 points with depth and NOCS (2)");
+    EXPECT_FALSE(few.ok());
+    EXPECT_EQ(few.status, FitStatus::TooFewPoints);
+    EXPECT_EQ(few.detail, "fewer than 3 points with depth and NOCS (2)");
+    EXPECT_EQ(few.points, 2);
 
     std::vector<Vec3> line_nocs, line_cam, good_nocs;
     for (int i = 0; i < 20; ++i) {
@@ -172,11 +175,14 @@ TEST(FitNocs, DegenerateInputsGiveAReasonNotAPose) {
         line_cam.emplace_back(i, 2.0 * i, 500 + 3.0 * i);
         good_nocs.emplace_back(0.1 + 0.01 * i, 0.3 + 0.02 * (i % 5), 0.5 + 0.01 * (i % 3));
     }
-    EXPECT_EQ(fit_nocs(good_nocs, line_cam, RansacOptions{}, 1).status, "all points are collinear");
+    const InstanceFit line = fit_nocs(good_nocs, line_cam, RansacOptions{}, 1);
+    EXPECT_EQ(line.status, FitStatus::DegeneratePoints);
+    EXPECT_EQ(line.detail, "all points are collinear");
     std::vector<Vec3> spread_cam;
     for (const Vec3& n : good_nocs) spread_cam.push_back(100 * n + Vec3(0, 0, 500));
-    EXPECT_EQ(fit_nocs(line_nocs, spread_cam, RansacOptions{}, 1).status,
-              "all NOCS values are collinear");
+    const InstanceFit flat = fit_nocs(line_nocs, spread_cam, RansacOptions{}, 1);
+    EXPECT_EQ(flat.status, FitStatus::DegeneratePoints);
+    EXPECT_EQ(flat.detail, "all NOCS values are collinear");
 }
 
 }  // namespace

@@ -8,14 +8,14 @@
 #include <sstream>
 
 #include "../cli/run_cli.h"
-#include "ov9d/io/nocs_source.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/pose_overlay.h"
 #include "ov9d/eval/symmetry_model.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
 #include "ov9d/io/image_file.h"
+#include "ov9d/io/nocs_source.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d::test {
 namespace {
@@ -57,8 +57,7 @@ class EvalCli : public ::testing::Test {
                     p.im_id = im;
                     p.gt_index = int(g);
                     p.obj_id = gts[g].obj_id;
-                    p.fit.ok = true;
-                    p.fit.status = "ok";
+                    p.fit = InstanceFit::success();
                     p.fit.score = 1;
                     p.fit.pose.R =
                         gts[g].cam_from_model.R * axis_angle(Vec3::UnitX(), 1e-3 * M_PI / 180);

@@ -12,9 +12,9 @@
 
 #include "bench_timing.h"
 #include "ov9d/core/rng.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/evaluate.h"
 #include "ov9d/io/bop_scene.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d::bench {
 namespace {
@@ -77,8 +77,7 @@ void make_dataset(const Options& opt, const std::string& root, const std::string
             pr.scene = scene;
             pr.im_id = im;
             pr.obj_id = g.obj_id;
-            pr.fit.ok = true;
-            pr.fit.status = "ok";
+            pr.fit = InstanceFit::success();
             pr.fit.score = rng.uniform();
             pr.fit.pose.R = p.R;
             pr.fit.pose.t = p.t;

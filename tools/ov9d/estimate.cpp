@@ -73,17 +73,22 @@ int estimate_command(const EstimateCommandOptions& opt) {
         "per instance)\n",
         source.c_str(), report.instances, report.ok, report.instances - report.ok, report.wall_s,
         report.instances ? 1e3 * report.fit_s / report.instances : 0.0);
-    int shown = 0;
-    for (const auto& [status, count] : report.failures) {
-        if (++shown > 10) {
-            std::printf("  … and %zu more reasons\n", report.failures.size() - 10);
-            break;
-        }
-        std::printf("  %d × %s\n", count, status.c_str());
-    }
+    // One line per reason, its first instance's text as an example.
+    for (const auto& [status, count] : report.failures)
+        std::printf("  %d × %s (first: %s)\n", count, fit_status_name(status),
+                    report.first_failure_detail.at(status).c_str());
     std::printf("predictions: %s\n", opt.out.c_str());
     if (!csv.empty()) std::printf("BOP results: %s\n", csv.c_str());
     return 0;
+}
+
+// The names predictions.json's "status" takes for an instance without a pose.
+std::string failure_names() {
+    std::string names;
+    for (int s = 0; s < kFitStatusCount; ++s)
+        if (FitStatus(s) != FitStatus::Ok)
+            names += (names.empty() ? "" : ", ") + std::string(fit_status_name(FitStatus(s)));
+    return names;
 }
 
 }  // namespace
@@ -98,8 +103,10 @@ void add_estimate_command(CLI::App& app, Action* action) {
         "predictions.");
     cmd->footer(
         "\nWrites predictions.json (one line per instance: R row-major cam_from_model, t and "
-        "size in mm, score, status — \"ok\" or why there is no pose) and, when scene folders are "
-        "numbers, BOP's results CSV beside it.\n\n"
+        "size in mm, score, status — \"ok\" or the reason there is no pose: " +
+        failure_names() +
+        " — and detail, the reason in words) and, when scene folders are numbers, BOP's results "
+        "CSV beside it.\n\n"
         "Examples:\n"
         "  ov9d estimate --dataset /tmp/oo3d9d_single --method pca --out pca.json\n"
         "  ov9d estimate --dataset /tmp/oo3d9d_single --method nocs --nocs gt --out oracle.json\n"

@@ -12,12 +12,12 @@
 #include "ov9d/core/rng.h"
 #include "ov9d/estimate/nocs_corruption.h"
 #include "ov9d/estimate/nocs_fit.h"
-#include "ov9d/io/nocs_source.h"
 #include "ov9d/estimate/observation.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/dataset.h"
 #include "ov9d/io/dataset_layout.h"
+#include "ov9d/io/nocs_source.h"
 #include "ov9d/io/objects_json.h"
 
 namespace fs = std::filesystem;
@@ -65,28 +65,112 @@ std::uint64_t instance_key(std::uint64_t seed, RngPurpose purpose, const ImageTa
                       std::uint64_t(task.im_id), std::uint64_t(gt_index)});
 }
 
-// Why an observation cannot give a pose, before any fitting; "" when it can.
-std::string observation_problem(const InstanceObservation& obs, bool with_nocs) {
-    if (obs.mask_pixels == 0) return "empty mask_visib (the object is not visible)";
-    if (obs.depth_pixels == 0)
-        return "no depth under mask_visib (" + std::to_string(obs.mask_pixels) + " pixels)";
-    if (with_nocs && obs.nonfinite_nocs > 0)
-        return "the NOCS holds " + std::to_string(obs.nonfinite_nocs) +
-               " non-finite values under mask_visib";
-    if (with_nocs && obs.points_cam_mm.empty())
-        return "no NOCS under mask_visib (" + std::to_string(obs.depth_pixels) +
-               " pixels with depth)";
-    return "";
+// An instance that cannot be posed, thrown from inside its steps and caught once per instance,
+// so that each step that can fail says its own reason.
+struct InstanceFailure {
+    InstanceFit fit;
+};
+
+// `read()`'s result, or its ov9d::Error as an InstanceFailure of reason `why`.
+template <class Read>
+auto read_or_fail(FitStatus why, Read&& read) {
+    try {
+        return read();
+    } catch (const Error& e) {
+        throw InstanceFailure{InstanceFit::failure(why, e.what())};
+    }
 }
 
-void estimate_image(const EstimateJob& job, const DatasetLayout& layout,
-                    const std::map<int, std::string>& categories, const ImageTask& task,
-                    std::vector<Prediction>* out) {
+// What the image's instances share: the depth and, for the oracle, the dataset's NOCS map.
+struct ImageInputs {
+    DepthImage depth;
+    std::optional<NocsImage> dataset_nocs;
+};
+
+// The instance's predicted NOCS map (PRED/…/nocs/<stem>.{png,exr,npy}).
+NocsImage predicted_nocs(const EstimateJob& job, const ImageTask& task, int g) {
+    const std::string file = find_predicted_nocs(job.nocs, task.split, task.scene, task.im_id, g);
+    if (file.empty())
+        throw InstanceFailure{InstanceFit::failure(
+            FitStatus::NoPredictionFile, "no prediction " + job.nocs + "/" + task.scene + "/nocs/" +
+                                             bop_instance_stem(task.im_id, g) + ".{png,exr,npy}")};
+    return read_or_fail(FitStatus::BadPrediction, [&] { return read_predicted_nocs(file); });
+}
+
+// The instance's pixels. Sizes that disagree are the dataset's fault for mask_visib and its own
+// NOCS, the prediction's for a predicted map.
+InstanceObservation observe(const ImageTask& task, const DepthImage& depth, const MaskImage& mask,
+                            const NocsImage* nocs, bool predicted) {
+    try {
+        return observe_instance(depth, task.camera.depth_scale, task.camera.K, mask, nocs);
+    } catch (const Error& e) {
+        const bool mask_fits = mask.width == depth.width && mask.height == depth.height;
+        throw InstanceFailure{InstanceFit::failure(
+            mask_fits && predicted ? FitStatus::BadPrediction : FitStatus::ImageSizeMismatch,
+            e.what())};
+    }
+}
+
+// Why an observation cannot give a pose, before any fitting; nullopt when it can.
+std::optional<InstanceFit> observation_problem(const InstanceObservation& obs, bool with_nocs) {
+    const int points = int(obs.points_cam_mm.size());
+    if (obs.mask_pixels == 0)
+        return InstanceFit::failure(FitStatus::EmptyMask,
+                                    "empty mask_visib (the object is not visible)", points);
+    if (obs.depth_pixels == 0)
+        return InstanceFit::failure(
+            FitStatus::NoDepth,
+            "no depth under mask_visib (" + std::to_string(obs.mask_pixels) + " pixels)", points);
+    if (with_nocs && obs.nonfinite_nocs > 0)
+        return InstanceFit::failure(FitStatus::NonfiniteNocs,
+                                    "the NOCS holds " + std::to_string(obs.nonfinite_nocs) +
+                                        " non-finite values under mask_visib",
+                                    points);
+    if (with_nocs && obs.points_cam_mm.empty())
+        return InstanceFit::failure(
+            FitStatus::NoNocs,
+            "no NOCS under mask_visib (" + std::to_string(obs.depth_pixels) + " pixels with depth)",
+            points);
+    return std::nullopt;
+}
+
+// The instance's fit from its images; its time_s is the fitting's alone.
+InstanceFit estimate_instance(const EstimateJob& job, const DatasetLayout& layout,
+                              const ImageTask& task, int g, const ImageInputs& image,
+                              double* time_s) {
     const bool with_nocs = job.method == EstimateMethod::Nocs;
-    const bool oracle = with_nocs && job.nocs == "gt";
-    out->resize(task.instances.size());
+    const MaskImage mask = read_or_fail(FitStatus::UnreadableImage, [&] {
+        return read_mask_png(layout.mask_path(task.split, task.scene, "mask_visib", task.im_id, g));
+    });
+    std::optional<NocsImage> predicted;
+    if (with_nocs && !image.dataset_nocs) predicted = predicted_nocs(job, task, g);
+    const NocsImage* nocs = predicted            ? &*predicted
+                            : image.dataset_nocs ? &*image.dataset_nocs
+                                                 : nullptr;
+    const Clock::time_point start = Clock::now();
+    InstanceObservation obs = observe(task, image.depth, mask, nocs, predicted.has_value());
+    if (std::optional<InstanceFit> problem = observation_problem(obs, with_nocs)) return *problem;
+    InstanceFit fit;
+    if (with_nocs) {
+        if (job.noise_sigma > 0 || job.outlier_fraction > 0) {
+            Rng rng(instance_key(job.seed, RngPurpose::Noise, task, g));
+            corrupt_nocs(&obs.nocs01, job.noise_sigma, job.outlier_fraction, rng);
+        }
+        fit = fit_nocs(obs.nocs01, obs.points_cam_mm, job.ransac,
+                       instance_key(job.seed, RngPurpose::Ransac, task, g));
+    } else {
+        fit = fit_pca(obs.points_cam_mm, job.pca);
+    }
+    *time_s = std::chrono::duration<double>(Clock::now() - start).count();
+    return fit;
+}
+
+// The image's predictions, each one's instance named and its category given, not yet fitted.
+std::vector<Prediction> image_predictions(const ImageTask& task,
+                                          const std::map<int, std::string>& categories) {
+    std::vector<Prediction> out(task.instances.size());
     for (std::size_t g = 0; g < task.instances.size(); ++g) {
-        Prediction& p = (*out)[g];
+        Prediction& p = out[g];
         p.split = task.split;
         p.scene = task.scene;
         p.im_id = task.im_id;
@@ -95,58 +179,33 @@ void estimate_image(const EstimateJob& job, const DatasetLayout& layout,
         auto c = categories.find(p.obj_id);
         if (c != categories.end()) p.category = c->second;
     }
+    return out;
+}
+
+void estimate_image(const EstimateJob& job, const DatasetLayout& layout,
+                    const std::map<int, std::string>& categories, const ImageTask& task,
+                    std::vector<Prediction>* out) {
+    *out = image_predictions(task, categories);
     // The image's own files: a problem with them is every instance's status.
-    std::optional<DepthImage> depth;
-    std::optional<NocsImage> image_nocs;
+    ImageInputs image;
     try {
-        depth = read_depth_png(layout.depth_path(task.split, task.scene, task.im_id));
-        if (oracle) image_nocs = read_dataset_nocs(layout, task.split, task.scene, task.im_id);
+        image.depth = read_depth_png(layout.depth_path(task.split, task.scene, task.im_id));
+        if (job.method == EstimateMethod::Nocs && job.nocs == "gt")
+            image.dataset_nocs = read_dataset_nocs(layout, task.split, task.scene, task.im_id);
     } catch (const Error& e) {
-        for (Prediction& p : *out) p.fit = InstanceFit::failure(e.what());
+        for (Prediction& p : *out)
+            p.fit = InstanceFit::failure(FitStatus::UnreadableImage, e.what());
         return;
     }
-    for (std::size_t g = 0; g < task.instances.size(); ++g) {
-        Prediction& p = (*out)[g];
+    for (Prediction& p : *out) {
         try {
-            const std::string stem = bop_instance_stem(task.im_id, int(g));
-            const MaskImage mask = read_mask_png(
-                layout.mask_path(task.split, task.scene, "mask_visib", task.im_id, int(g)));
-            std::optional<NocsImage> predicted;
-            const NocsImage* nocs = nullptr;
-            if (oracle) {
-                nocs = &*image_nocs;
-            } else if (with_nocs) {
-                const std::string file =
-                    find_predicted_nocs(job.nocs, task.split, task.scene, task.im_id, int(g));
-                if (file.empty()) {
-                    p.fit = InstanceFit::failure("no prediction " + job.nocs + "/" + task.scene +
-                                                 "/nocs/" + stem + ".{png,exr,npy}");
-                    continue;
-                }
-                predicted = read_predicted_nocs(file);
-                nocs = &*predicted;
-            }
-            const Clock::time_point start = Clock::now();
-            InstanceObservation obs =
-                observe_instance(*depth, task.camera.depth_scale, task.camera.K, mask, nocs);
-            const std::string problem = observation_problem(obs, with_nocs);
-            if (!problem.empty()) {
-                p.fit = InstanceFit::failure(problem, int(obs.points_cam_mm.size()));
-                continue;
-            }
-            if (with_nocs) {
-                if (job.noise_sigma > 0 || job.outlier_fraction > 0) {
-                    Rng rng(instance_key(job.seed, RngPurpose::Noise, task, int(g)));
-                    corrupt_nocs(&obs.nocs01, job.noise_sigma, job.outlier_fraction, rng);
-                }
-                p.fit = fit_nocs(obs.nocs01, obs.points_cam_mm, job.ransac,
-                                 instance_key(job.seed, RngPurpose::Ransac, task, int(g)));
-            } else {
-                p.fit = fit_pca(obs.points_cam_mm, job.pca);
-            }
-            p.time_s = std::chrono::duration<double>(Clock::now() - start).count();
+            p.fit = estimate_instance(job, layout, task, p.gt_index, image, &p.time_s);
+        } catch (const InstanceFailure& failure) {
+            p.fit = failure.fit;
         } catch (const Error& e) {
-            p.fit = InstanceFit::failure(e.what());
+            // Every step above names its own reason; this keeps the promise that one
+            // instance's problem never stops the run, should a step throw unannounced.
+            p.fit = InstanceFit::failure(FitStatus::Other, e.what());
         }
     }
 }
@@ -197,10 +256,12 @@ EstimateReport estimate_dataset(const EstimateJob& job) {
     for (std::vector<Prediction>& image : per_image)
         for (Prediction& p : image) {
             ++report.instances;
-            if (p.fit.ok)
+            if (p.fit.ok()) {
                 ++report.ok;
-            else
+            } else {
                 ++report.failures[p.fit.status];
+                report.first_failure_detail.emplace(p.fit.status, p.fit.detail);
+            }
             report.fit_s += p.time_s;
             report.file.predictions.push_back(std::move(p));
         }

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "ov9d/estimate/pca_fit.h"
-#include "ov9d/io/predictions.h"
 #include "ov9d/estimate/ransac_similarity.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d {
 
@@ -38,7 +38,8 @@ struct EstimateReport {
     PredictionsFile file;  // predictions in (split, scene, im_id, gt_index) order
     int instances = 0;
     int ok = 0;
-    std::map<std::string, int> failures;  // status → count
+    std::map<FitStatus, int> failures;                      // reason → instances
+    std::map<FitStatus, std::string> first_failure_detail;  // reason → its first instance's text
     double wall_s = 0;
     double fit_s = 0;  // summed time_s
 };
@@ -46,7 +47,7 @@ struct EstimateReport {
 // Throws ov9d::Error when the dataset cannot be read as one (no scenes, a broken
 // scene_gt.json or scene_camera.json, a predictions folder that does not exist). A problem
 // with one image or instance (a missing depth or mask, a prediction of the wrong size, too few
-// points) becomes that instance's status instead.
+// points) becomes that instance's status (a FitStatus and its detail) instead.
 EstimateReport estimate_dataset(const EstimateJob& job);
 
 }  // namespace ov9d

@@ -43,10 +43,14 @@ double axis_sign(const std::vector<Vec3>& points, const Vec3& mean, const Vec3& 
 
 InstanceFit fit_pca(const std::vector<Vec3>& points, const PcaOptions& options) {
     const int n = int(points.size());
-    if (n < 3) return InstanceFit::failure("fewer than 3 points (" + std::to_string(n) + ")", n);
+    if (n < 3)
+        return InstanceFit::failure(FitStatus::TooFewPoints,
+                                    "fewer than 3 points (" + std::to_string(n) + ")", n);
     const PointSpread spread = point_spread(points);
-    if (!spread.finite) return InstanceFit::failure("non-finite points", n);
-    if (spread.collinear()) return InstanceFit::failure("all points are collinear", n);
+    if (!spread.finite)
+        return InstanceFit::failure(FitStatus::DegeneratePoints, "non-finite points", n);
+    if (spread.collinear())
+        return InstanceFit::failure(FitStatus::DegeneratePoints, "all points are collinear", n);
 
     // Eigen sorts eigenvalues ascending.
     const Vec3 eigenvalues = spread.eigenvalues;
@@ -65,9 +69,7 @@ InstanceFit fit_pca(const std::vector<Vec3>& points, const PcaOptions& options) 
         lo[k] = percentile_linear(along, options.percentile);
         hi[k] = percentile_linear(along, 100.0 - options.percentile);
     }
-    InstanceFit fit;
-    fit.ok = true;
-    fit.status = "ok";
+    InstanceFit fit = InstanceFit::success();
     fit.pose.R = R;
     fit.pose.t = spread.mean + R * (0.5 * (lo + hi));
     fit.pose.size = hi - lo;

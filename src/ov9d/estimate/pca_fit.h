@@ -22,7 +22,8 @@ struct PcaOptions {
 // (the long tail); when it is zero within 1e-9 σ³ (a symmetric spread) they point toward the
 // camera (e · mean ≤ 0) and, failing that, their largest component is positive. e2 = e0 × e1.
 // t = the centre of the percentile box along those axes; size = its extents.
-// Fails (status) on fewer than 3 points, non-finite points, or collinear points.
+// Fails on fewer than 3 points (TooFewPoints), non-finite or collinear points
+// (DegeneratePoints).
 InstanceFit fit_pca(const std::vector<Vec3>& points_cam_mm, const PcaOptions& options = {});
 
 // numpy.percentile(values, q) with linear interpolation; values is reordered. q in [0, 100].

@@ -118,13 +118,15 @@ RansacResult ransac_similarity(const std::vector<Vec3>& src, const std::vector<V
     RansacResult result;
     const int n = int(src.size());
     if (n < 3 || dst.size() != src.size()) {
-        result.status = "fewer than 3 correspondences (" + std::to_string(n) + ")";
+        result.status = FitStatus::TooFewPoints;
+        result.detail = "fewer than 3 correspondences (" + std::to_string(n) + ")";
         return result;
     }
     const double dst_extent = bbox_diagonal(dst), src_extent = bbox_diagonal(src);
     if (!(dst_extent > 0) || !(src_extent > 0) || !std::isfinite(dst_extent) ||
         !std::isfinite(src_extent)) {
-        result.status = "the points have no extent";
+        result.status = FitStatus::DegeneratePoints;
+        result.detail = "the points have no extent";
         return result;
     }
     result.threshold = options.inlier_threshold * dst_extent;
@@ -165,7 +167,8 @@ RansacResult ransac_similarity(const std::vector<Vec3>& src, const std::vector<V
                                                    options.max_iterations));
     }
     if (best_score.inliers < 3) {
-        result.status = "RANSAC found no model with 3 inliers in " +
+        result.status = FitStatus::NoConsensus;
+        result.detail = "RANSAC found no model with 3 inliers in " +
                         std::to_string(result.iterations) + " samples";
         return result;
     }
@@ -180,8 +183,7 @@ RansacResult ransac_similarity(const std::vector<Vec3>& src, const std::vector<V
         inliers = std::move(next);
         if (same) break;
     }
-    result.ok = true;
-    result.status = "ok";
+    result.status = FitStatus::Ok;
     result.dst_from_src = best;
     result.inliers = std::move(inliers);
     return result;

@@ -9,6 +9,7 @@
 
 #include "ov9d/core/rng.h"
 #include "ov9d/core/transform.h"
+#include "ov9d/io/instance_fit.h"
 
 namespace ov9d {
 
@@ -23,12 +24,14 @@ struct RansacOptions {
 };
 
 struct RansacResult {
-    bool ok = false;
-    std::string status;  // "ok" or why not
+    FitStatus status = FitStatus::Other;  // Ok, TooFewPoints, DegeneratePoints or NoConsensus
+    std::string detail;                   // why not, for a person
     SimilarityTransform dst_from_src;
     std::vector<int> inliers;  // indices, ascending
     int iterations = 0;        // samples drawn
     double threshold = 0.0;    // the absolute inlier threshold used (dst units)
+
+    bool ok() const { return status == FitStatus::Ok; }
 };
 
 // src and dst have the same size. Draws samples from `rng` only, so equal inputs and keys give

@@ -69,8 +69,8 @@ EvalInput match_predictions(const std::string& dataset, const PredictionsFile& p
                 if (const Prediction* pred = index.find(split, scene, im_id, int(g))) {
                     ++matched;
                     if (pred->obj_id != obj_id) ++input.obj_id_mismatches;
-                    e.status = pred->fit.status;
-                    e.posed = pred->fit.ok;
+                    e.status = fit_status_name(pred->fit.status);
+                    e.posed = pred->fit.ok();
                     e.pred = pred->fit.pose;
                     e.score = pred->fit.score;
                 } else {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "ov9d/io/predictions.h"
 #include "ov9d/eval/box_iou.h"
 #include "ov9d/eval/symmetry_model.h"
+#include "ov9d/io/predictions.h"
 
 namespace ov9d {
 
@@ -23,7 +23,7 @@ struct EvalInstance {
     bool posed = false;  // a prediction with a pose exists
     Pose9D pred;
     double score = 0;
-    std::string status;  // the prediction's, or "no prediction"
+    std::string status;  // the prediction's FitStatus name, or "no prediction"
     // Meaningful when posed: symmetry-aware errors (degrees, mm) and IoU.
     double rotation_deg = 0, translation_mm = 0, iou = 0;
     RigidTransform relative;  // gt⁻¹ ∘ pred, for the relative metrics

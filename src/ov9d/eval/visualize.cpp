@@ -67,7 +67,7 @@ std::pair<std::vector<Rgb8Image>, std::vector<std::string>> image_panels(
         boxes.push_back({box_pose(info, instances[g].cam_from_model), {0.1f, 0.9f, 0.1f}});
         const Prediction* p =
             c.predictions ? c.predictions->find(split, scene, im, int(g)) : nullptr;
-        const bool posed = p && p->fit.ok;
+        const bool posed = p && p->fit.ok();
         if (posed) boxes.push_back({p->fit.pose, {0.2f, 0.4f, 1.0f}});
         if (!c.with_pred) continue;
         const MaskImage mask =

@@ -22,11 +22,12 @@ Json prediction_json(const Prediction& p) {
     j["gt_index"] = p.gt_index;
     j["obj_id"] = p.obj_id;
     j["category"] = p.category;
-    j["status"] = p.fit.status;
+    j["status"] = fit_status_name(p.fit.status);
+    j["detail"] = p.fit.detail;
     j["points"] = p.fit.points;
     j["inliers"] = p.fit.inliers;
     j["time_s"] = p.time_s;
-    if (p.fit.ok) {
+    if (p.fit.ok()) {
         j["R"] = to_json_array(p.fit.pose.R);
         j["t"] = to_json_array(p.fit.pose.t);
         j["size"] = to_json_array(p.fit.pose.size);
@@ -38,6 +39,17 @@ Json prediction_json(const Prediction& p) {
         j["score"] = 0.0;
     }
     return j;
+}
+
+// "status" as one of FitStatus's names and "detail" beside it. Another tool's reason, a name
+// this version does not know, is kept as Other with its text (and detail) as the detail.
+void read_status(JsonReader& f, InstanceFit* fit) {
+    const std::string status = f.string("status", "ok");
+    std::string detail = f.string("detail", "");
+    fit->status = fit_status_from_name(status);
+    if (fit->status == FitStatus::Other && status != fit_status_name(FitStatus::Other))
+        detail = detail.empty() ? status : status + ": " + detail;
+    fit->detail = std::move(detail);
 }
 
 }  // namespace
@@ -79,13 +91,12 @@ PredictionsFile parse_predictions_json(const Json& json, const std::string& sour
         p.im_id = f.integer("im_id");
         p.gt_index = f.integer("gt_index");
         p.obj_id = f.integer("obj_id");
-        p.fit.status = f.string("status", "ok");
-        p.fit.ok = p.fit.status == "ok";
+        read_status(f, &p.fit);
         p.fit.score = f.number("score", 1.0);
         p.fit.points = f.integer("points", 0);
         p.fit.inliers = f.integer("inliers", 0);
         p.time_s = f.number("time_s", 0.0);
-        if (p.fit.ok) {
+        if (p.fit.ok()) {
             p.fit.pose.R = f.rotation("R");
             p.fit.pose.t = f.vec3("t");
             p.fit.pose.size = f.vec3("size");
@@ -158,7 +169,7 @@ void write_bop_results_csv(const std::string& path, const std::vector<Prediction
     std::ostringstream out;
     out << "scene_id,im_id,obj_id,score,R,t,time\n";
     for (const Prediction& p : predictions) {
-        if (!p.fit.ok) continue;
+        if (!p.fit.ok()) continue;
         out << std::stoi(p.scene) << ',' << p.im_id << ',' << p.obj_id << ','
             << python_float_repr(p.fit.score) << ',';
         for (int k = 0; k < 9; ++k)

@@ -8,20 +8,20 @@
 #include <utility>
 #include <vector>
 
-#include "ov9d/io/instance_fit.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/io/instance_fit.h"
 
 namespace ov9d {
 
 struct Prediction {
-    std::string split;       // "" when scenes sit at the dataset root
-    bool has_split = true;   // false: the file named no split (matched by scene name alone)
-    std::string scene;  // scene folder name
+    std::string split;      // "" when scenes sit at the dataset root
+    bool has_split = true;  // false: the file named no split (matched by scene name alone)
+    std::string scene;      // scene folder name
     int im_id = 0;
     int gt_index = 0;
     int obj_id = 0;
     std::string category;  // objects.json's, "" when the dataset has none
-    InstanceFit fit;       // ok, status, pose (cam_from_model, mm), score, points, inliers
+    InstanceFit fit;       // status, detail, pose (cam_from_model, mm), score, points, inliers
     double time_s = 0.0;   // fitting time of this instance (not reading the images)
 };
 
@@ -33,16 +33,18 @@ struct PredictionsFile {
 };
 
 // {"method", "options", "predictions": [{"scene", "split", "im_id", "gt_index", "obj_id",
-// "category", "score", "R" (9, row-major), "t" (mm), "size" (mm), "time_s", "status", "points",
-// "inliers"}, …]}, one prediction per line, keys sorted; R, t and size are null and score 0
-// when status is not "ok". Written atomically.
+// "category", "score", "R" (9, row-major), "t" (mm), "size" (mm), "time_s", "status" (a
+// FitStatus name: "ok" or the reason there is no pose), "detail" (the reason in words, "" when
+// ok), "points", "inliers"}, …]}, one prediction per line, keys sorted; R, t and size are null
+// and score 0 when status is not "ok". Written atomically.
 void write_predictions_json(const std::string& path, const PredictionsFile& file);
 std::string predictions_json_text(const PredictionsFile& file);
 
-// Reads what write_predictions_json writes (split, category, points, inliers, time_s, method
-// and options may be absent: other tools' files). Throws ov9d::Error naming the file and the
-// entry on a missing key, a wrong type, a non-rotation R, a non-finite number, or an "ok"
-// prediction without a pose.
+// Reads what write_predictions_json writes (split, category, status ("ok" when absent), detail,
+// points, inliers, time_s, method and options may be absent: other tools' files; a status that
+// is no FitStatus name is read as Other, the text kept in detail). Throws ov9d::Error naming the
+// file and the entry on a missing key, a wrong type, a non-rotation R, a non-finite number, or an
+// "ok" prediction without a pose.
 PredictionsFile read_predictions_json(const std::string& path);
 PredictionsFile parse_predictions_json(const Json& json, const std::string& source);
 
