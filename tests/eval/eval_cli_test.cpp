@@ -151,7 +151,7 @@ TEST_F(EvalCli, BadInputIsOneErrorLine) {
     write_text(root() + "/broken.json", R"({"predictions": [{"scene": "x"}]})");
     r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + root() + "/broken.json'" + out);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("prediction 0: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("predictions[0].im_id is missing"), std::string::npos) << r.err;
     r = run_ov9d("eval --dataset '" + root() + "/nowhere' --pred '" + write_truth_predictions() +
                  "'" + out);
     EXPECT_EQ(r.exit_code, 1);

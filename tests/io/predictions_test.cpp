@@ -90,18 +90,18 @@ TEST(PredictionsJson, BrokenEntriesAreNamed) {
         {R"([])", "expected an object with \"predictions\""},
         {R"({"predictions": {}})", "expected \"predictions\": an array"},
         {R"({"predictions": [{"im_id": 0, "gt_index": 0, "obj_id": 1}]})",
-         "prediction 0: lacks \"scene\""},
+         "predictions[0].scene is missing"},
         {R"({"predictions": [{"scene": "a", "im_id": 0, "gt_index": 0, "obj_id": 1,
             "R": [1, 0, 0, 0, 1, 0, 0, 0, 2], "t": [0, 0, 1], "size": [1, 1, 1]}]})",
-         "prediction 0: R is not a rotation"},
+         "predictions[0].R is not a rotation matrix"},
         {R"({"predictions": [{"scene": "a", "im_id": 0, "gt_index": 0, "obj_id": 1,
             "status": "ok", "R": null, "t": [0, 0, 1], "size": [1, 1, 1]}]})",
-         "prediction 0: R"},
+         "predictions[0].R is missing"},
         {R"({"predictions": [{"scene": "a", "im_id": 0, "gt_index": 0, "obj_id": 1,
             "R": [1, 0, 0, 0, 1, 0, 0, 0, 1], "t": [0, 0], "size": [1, 1, 1]}]})",
-         "prediction 0: t"},
+         "predictions[0].t has 2 numbers, expected 3"},
         {R"({"predictions": [{"scene": 7, "im_id": 0, "gt_index": 0, "obj_id": 1}]})",
-         "prediction 0: scene is a number, expected a string"},
+         "predictions[0].scene is a number, expected a string"},
     };
     for (const Bad& b : bad) {
         try {
