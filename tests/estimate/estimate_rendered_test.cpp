@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -93,6 +94,19 @@ Errors errors_of(
     return e;
 }
 
+// The errors in the test's XML report (--gtest_output=xml), as README quotes them.
+void record(const std::string& prefix, const Errors& e) {
+    auto put = [&](const char* name, double value) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.4f", value);
+        ::testing::Test::RecordProperty(prefix + "_" + name, text);
+    };
+    put("max_rotation_deg", e.max_rot_deg);
+    put("max_translation_mm", e.max_t_mm);
+    put("max_diagonal_percent", 100 * e.max_scale_rel);
+    put("max_extent_percent", 100 * e.max_size_rel);
+}
+
 TEST_F(RenderedExamples, OracleNocsRecoversThePoseAndSize) {
     EstimateJob job;
     job.dataset = dataset();
@@ -101,19 +115,19 @@ TEST_F(RenderedExamples, OracleNocsRecoversThePoseAndSize) {
     EXPECT_EQ(report.ok, 12);
     const Errors e = errors_of(report, truths());
     EXPECT_EQ(e.instances, 12);
-    EXPECT_LT(e.max_rot_deg, 0.1);
-    EXPECT_LT(e.max_t_mm, 0.1);
-    // The diagonal (the NOCS scale) is exact; each extent is as exact as the view shows that
-    // extreme: one seen edge-on is missed by up to a pixel's footprint (~1 mm at 1 m here).
-    EXPECT_LT(e.max_scale_rel, 0.001);
-    EXPECT_LT(e.max_size_rel, 0.01);
-    std::printf(
-        "oracle: max rotation %.4f°, translation %.4f mm, diagonal %.4f%%, extents "
-        "%.4f%%\n",
-        e.max_rot_deg, e.max_t_mm, 100 * e.max_scale_rel, 100 * e.max_size_rel);
+    record("oracle", e);
+    // Measured 0.0009°, 0.0007 mm: only the NOCS's 16-bit quantisation and the depth's 0.1 mm
+    // steps are left. The bounds keep a margin of about half of that.
+    EXPECT_LT(e.max_rot_deg, 0.0015);
+    EXPECT_LT(e.max_t_mm, 0.0012);
+    // The diagonal (the NOCS scale) is exact (measured 0.0005%); each extent is as exact as the
+    // view shows that extreme: one seen edge-on is missed by up to a pixel's footprint (~1 mm at
+    // 1 m here; measured 0.63%).
+    EXPECT_LT(e.max_scale_rel, 0.000008);
+    EXPECT_LT(e.max_size_rel, 0.0075);
 }
 
-TEST_F(RenderedExamples, NoisyOracleWithOutliersStaysWithinTwoDegreesAndMillimetres) {
+TEST_F(RenderedExamples, NoisyOracleWithOutliersStaysWithinAFractionOfADegreeAndAMillimetre) {
     EstimateJob job;
     job.dataset = dataset();
     job.noise_sigma = 0.01;
@@ -122,18 +136,19 @@ TEST_F(RenderedExamples, NoisyOracleWithOutliersStaysWithinTwoDegreesAndMillimet
     ASSERT_EQ(report.instances, 12);
     const Errors e = errors_of(report, truths());
     EXPECT_EQ(e.instances, 12);
-    EXPECT_LT(e.max_rot_deg, 2.0);
-    EXPECT_LT(e.max_t_mm, 2.0);
-    EXPECT_LT(e.max_scale_rel, 0.01);
-    EXPECT_LT(e.max_size_rel, 0.02);
+    record("noisy", e);
+    // Measured 0.20°, 0.53 mm, diagonal 0.84%, extents 0.77%; bounds about 1.5× those.
+    EXPECT_LT(e.max_rot_deg, 0.3);
+    EXPECT_LT(e.max_t_mm, 0.8);
+    EXPECT_LT(e.max_scale_rel, 0.012);
+    EXPECT_LT(e.max_size_rel, 0.011);
+    // And the noise is there: a hundred times the oracle's errors.
+    EXPECT_GT(e.max_rot_deg, 0.1);
+    EXPECT_GT(e.max_t_mm, 0.1);
     for (const Prediction& p : report.file.predictions) {
         // 30 % replaced, a few more lost to noise beyond the threshold.
         EXPECT_NEAR(p.fit.score, 0.7, 0.05) << p.scene << " im " << p.im_id;
     }
-    std::printf(
-        "σ 0.01, 30%% outliers: max rotation %.4f°, translation %.4f mm, diagonal "
-        "%.4f%%, extents %.4f%%\n",
-        e.max_rot_deg, e.max_t_mm, 100 * e.max_scale_rel, 100 * e.max_size_rel);
 }
 
 TEST_F(RenderedExamples, SameSeedSameBytesWhateverTheThreadCount) {
