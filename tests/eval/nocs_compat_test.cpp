@@ -37,16 +37,23 @@ TEST(NocsCompat, RtDegreeCmSymmetry) {
 }
 
 TEST(NocsCompat, ArccosIsNotClippedAsInNumpy) {
-    // A rotation compared with itself after a round trip can give (tr − 1)/2 a hair above 1:
-    // numpy's arccos gives NaN, and NaN passes no threshold.
+    // gt_box's rotation as a file with 6 decimals holds it: no longer exactly orthogonal, so
+    // its singular values differ (by a few 1e-7) and, by the AM–GM inequality, ‖R‖²_F > 3·det(R)^⅔.
+    // After utils.py's R / ∛det R, a rotation compared with itself has (tr R₁R₁ᵀ − 1)/2 =
+    // 1 + 2e-13, a thousand ulps above 1 (not a rounding that may go either way): numpy's
+    // arccos gives NaN, and NaN passes no threshold.
     Pose9D a = gt_box();
-    a.R = axis_angle(Vec3(1, 1, 1), 1e-9);
-    const double arg = ((a.R * a.R.transpose()).trace() - 1) / 2;
-    const auto e = nocs_compat_rt_error(a, a, SymmetryClass::None);
-    if (arg > 1)
-        EXPECT_TRUE(std::isnan(e[0]));
-    else
-        EXPECT_NEAR(e[0], 0, 1e-6);
+    a.R << 0.773801, -0.018077, 0.633171, 0.107661, 0.988802, -0.103342, -0.624213, 0.148134,
+        0.767082;
+    const Mat3 R1 = a.R / std::cbrt(a.R.determinant());
+    ASSERT_GT(((R1 * R1.transpose()).trace() - 1) / 2, 1 + 1e-13);
+    for (SymmetryClass symmetry : {SymmetryClass::None, SymmetryClass::Discrete}) {
+        const auto e = nocs_compat_rt_error(a, a, symmetry);
+        EXPECT_TRUE(std::isnan(e[0])) << e[0];
+        EXPECT_EQ(e[1], 0.0);
+    }
+    // ov9d's own angle (atan2 of sine and cosine, not arccos) gives the same pair 0.
+    EXPECT_NEAR(rotation_angle(a.R * a.R.transpose()), 0, 1e-9);
 }
 
 TEST(NocsCompat, VocApFromMatchesAndScores) {
