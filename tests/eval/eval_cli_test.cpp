@@ -143,6 +143,81 @@ TEST_F(EvalCli, ScoresTheEstimatorsOracleAndCountsMissingPredictions) {
     EXPECT_NEAR(report["overall"]["5°2cm"].get<double>(), (3 * 1.0 + 0.75) / 4, 1e-9);
 }
 
+// A file's text.
+std::string read_text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// `path`'s predictions as another tool writes them: no "split" key (nor ov9d's own extras).
+void write_without_split(const std::string& path, const std::string& out) {
+    Json j = read_json(path);
+    for (Json& p : j["predictions"])
+        for (const char* key : {"split", "category", "detail", "points", "inliers", "time_s"})
+            p.erase(key);
+    write_text(out, j.dump());
+}
+
+TEST_F(EvalCli, PredictionsWithoutSplitMatchByTheirUniqueSceneName) {
+    const std::string with = root() + "/pca_split.json", without = root() + "/pca_nosplit.json";
+    const CliResult est =
+        run_ov9d("estimate --dataset '" + ds() + "' --method pca --out '" + with + "'");
+    ASSERT_EQ(est.exit_code, 0) << est.err;
+    write_without_split(with, without);
+    ASSERT_EQ(read_text(without).find("\"split\""), std::string::npos);
+    for (const std::string& p : {with, without}) {
+        const CliResult r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + p + "' --out '" +
+                                     p + ".report' --compat nocs");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    Json a = read_json(with + ".report/report.json"),
+         b = read_json(without + ".report/report.json");
+    // Every instance found, not "no prediction" for all 16 and 0 everywhere.
+    EXPECT_EQ(b["posed"], 16);
+    EXPECT_EQ(b["failures"], Json::object());
+    EXPECT_EQ(b["unmatched_predictions"], 0);
+    EXPECT_GT(b["overall"]["IoU25"].get<double>(), 0.5);
+    // The same report, but for the file it names.
+    a.erase("predictions");
+    b.erase("predictions");
+    EXPECT_EQ(a.dump(2), b.dump(2));
+    EXPECT_EQ(read_text(with + ".report/report.md"), read_text(without + ".report/report.md"));
+    EXPECT_EQ(read_text(with + ".report/instances.csv"),
+              read_text(without + ".report/instances.csv"));
+}
+
+TEST_F(EvalCli, PredictionsWithoutSplitAreRefusedWhenTheirSceneNameIsInTwoSplits) {
+    // The dataset again, with one scene also under test/.
+    const std::string twice = root() + "/ds_twice";
+    fs::copy(ds(), twice, fs::copy_options::recursive);
+    fs::create_directories(twice + "/test");
+    fs::copy(twice + "/train/can_001_000", twice + "/test/can_001_000",
+             fs::copy_options::recursive);
+    const std::string pred = root() + "/truth_nosplit.json";
+    write_without_split(write_truth_predictions(), pred);
+    const std::string out = root() + "/twice_report";
+    const CliResult r =
+        run_ov9d("eval --dataset '" + twice + "' --pred '" + pred + "' --out '" + out + "'");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("error: " + pred +
+                         ": a prediction names scene 'can_001_000' without a "
+                         "split, and the dataset has that scene in splits 'test', 'train'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out + "/report.json"));
+    // With their split the same predictions are scored, the test/ copy counted as missing.
+    const CliResult ok = run_ov9d("eval --dataset '" + twice + "' --pred '" +
+                                  write_truth_predictions() + "' --out '" + out + "'");
+    ASSERT_EQ(ok.exit_code, 0) << ok.err;
+    const Json report = read_json(out + "/report.json");
+    EXPECT_EQ(report["posed"], 16);
+    EXPECT_EQ(report["instances"], 20);
+    EXPECT_EQ(report["failures"]["no prediction"], 4);
+}
+
 TEST_F(EvalCli, BadInputIsOneErrorLine) {
     const std::string out = " --out '" + root() + "/bad'";
     CliResult r = run_ov9d("eval --dataset '" + ds() + "' --pred '" + root() + "/none.json'" + out);
