@@ -113,6 +113,85 @@ int ransac_iterations_needed(double inlier_ratio, int sample_size, double confid
     return int(std::clamp(n, 1.0, double(max_iterations)));
 }
 
+namespace {
+
+// What the samples are drawn from and scored on.
+struct Correspondences {
+    const std::vector<Vec3>& src;
+    const std::vector<Vec3>& dst;
+    double src_extent, dst_extent;  // bounding-box diagonals
+    double tau2;                    // squared inlier threshold
+};
+
+// Three distinct indices below n.
+void draw_sample(Rng& rng, int n, std::vector<int>* sample) {
+    std::vector<int>& s = *sample;
+    s[0] = int(rng.below(std::uint32_t(n)));
+    do s[1] = int(rng.below(std::uint32_t(n)));
+    while (s[1] == s[0]);
+    do s[2] = int(rng.below(std::uint32_t(n)));
+    while (s[2] == s[0] || s[2] == s[1]);
+}
+
+// Local optimisation: the inliers of a good sample give a better model than the sample.
+void locally_optimise(const Correspondences& c, int steps, SimilarityTransform* model,
+                      Score* score) {
+    for (int step = 0; step < steps; ++step) {
+        SimilarityTransform refined;
+        if (!fit_similarity(c.src, c.dst, inliers_of(*model, c.src, c.dst, c.tau2), &refined))
+            break;
+        const Score rs = score_model(refined, c.src, c.dst, c.tau2);
+        if (!(rs.cost < score->cost)) break;
+        *model = refined;
+        *score = rs;
+    }
+}
+
+// The best model over samples drawn until the adaptive count (or the budget) is reached.
+Score best_sampled_model(const Correspondences& c, const RansacOptions& options, Rng& rng,
+                         SimilarityTransform* best, int* iterations) {
+    const int n = int(c.src.size());
+    Score best_score;
+    int needed = options.max_iterations;
+    std::vector<int> sample(3);
+    while (*iterations < needed) {
+        ++*iterations;
+        draw_sample(rng, n, &sample);
+        if (!well_spread(c.src[sample[0]], c.src[sample[1]], c.src[sample[2]], c.src_extent) ||
+            !well_spread(c.dst[sample[0]], c.dst[sample[1]], c.dst[sample[2]], c.dst_extent))
+            continue;
+        SimilarityTransform model;
+        if (!fit_similarity(c.src, c.dst, sample, &model)) continue;
+        Score s = score_model(model, c.src, c.dst, c.tau2);
+        if (!(s.cost < best_score.cost)) continue;
+        locally_optimise(c, options.local_optimisation_steps, &model, &s);
+        *best = model;
+        best_score = s;
+        needed = std::max(*iterations,
+                          ransac_iterations_needed(double(s.inliers) / n, 3, options.confidence,
+                                                   options.max_iterations));
+    }
+    return best_score;
+}
+
+// The final refits of `best` on its inliers until they no longer change; its inliers.
+std::vector<int> refit_on_inliers(const Correspondences& c, int rounds, SimilarityTransform* best) {
+    std::vector<int> inliers = inliers_of(*best, c.src, c.dst, c.tau2);
+    for (int round = 0; round < rounds; ++round) {
+        SimilarityTransform refit;
+        if (!fit_similarity(c.src, c.dst, inliers, &refit)) break;
+        std::vector<int> next = inliers_of(refit, c.src, c.dst, c.tau2);
+        if (next.size() < 3) break;
+        *best = refit;
+        const bool same = next == inliers;
+        inliers = std::move(next);
+        if (same) break;
+    }
+    return inliers;
+}
+
+}  // namespace
+
 RansacResult ransac_similarity(const std::vector<Vec3>& src, const std::vector<Vec3>& dst,
                                const RansacOptions& options, Rng& rng) {
     RansacResult result;
@@ -130,62 +209,18 @@ RansacResult ransac_similarity(const std::vector<Vec3>& src, const std::vector<V
         return result;
     }
     result.threshold = options.inlier_threshold * dst_extent;
-    const double tau2 = result.threshold * result.threshold;
+    const Correspondences c{src, dst, src_extent, dst_extent, result.threshold * result.threshold};
 
     SimilarityTransform best;
-    Score best_score;
-    int needed = options.max_iterations;
-    std::vector<int> sample(3);
-    while (result.iterations < needed) {
-        ++result.iterations;
-        // Three distinct indices.
-        sample[0] = int(rng.below(std::uint32_t(n)));
-        do sample[1] = int(rng.below(std::uint32_t(n)));
-        while (sample[1] == sample[0]);
-        do sample[2] = int(rng.below(std::uint32_t(n)));
-        while (sample[2] == sample[0] || sample[2] == sample[1]);
-        if (!well_spread(src[sample[0]], src[sample[1]], src[sample[2]], src_extent) ||
-            !well_spread(dst[sample[0]], dst[sample[1]], dst[sample[2]], dst_extent))
-            continue;
-        SimilarityTransform model;
-        if (!fit_similarity(src, dst, sample, &model)) continue;
-        Score s = score_model(model, src, dst, tau2);
-        if (!(s.cost < best_score.cost)) continue;
-        // Local optimisation: the inliers of a good sample give a better model than the sample.
-        for (int step = 0; step < options.local_optimisation_steps; ++step) {
-            SimilarityTransform refined;
-            if (!fit_similarity(src, dst, inliers_of(model, src, dst, tau2), &refined)) break;
-            const Score rs = score_model(refined, src, dst, tau2);
-            if (!(rs.cost < s.cost)) break;
-            model = refined;
-            s = rs;
-        }
-        best = model;
-        best_score = s;
-        needed = std::max(result.iterations,
-                          ransac_iterations_needed(double(s.inliers) / n, 3, options.confidence,
-                                                   options.max_iterations));
-    }
-    if (best_score.inliers < 3) {
+    if (best_sampled_model(c, options, rng, &best, &result.iterations).inliers < 3) {
         result.status = FitStatus::NoConsensus;
         result.detail = "RANSAC found no model with 3 inliers in " +
                         std::to_string(result.iterations) + " samples";
         return result;
     }
-    std::vector<int> inliers = inliers_of(best, src, dst, tau2);
-    for (int round = 0; round < options.refit_rounds; ++round) {
-        SimilarityTransform refit;
-        if (!fit_similarity(src, dst, inliers, &refit)) break;
-        std::vector<int> next = inliers_of(refit, src, dst, tau2);
-        if (next.size() < 3) break;
-        best = refit;
-        const bool same = next == inliers;
-        inliers = std::move(next);
-        if (same) break;
-    }
+    result.inliers = refit_on_inliers(c, options.refit_rounds, &best);
     result.status = FitStatus::Ok;
     result.dst_from_src = best;
-    result.inliers = std::move(inliers);
     return result;
 }
 

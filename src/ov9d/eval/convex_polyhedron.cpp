@@ -36,6 +36,34 @@ ConvexPolyhedron box_polyhedron(const Mat3& R, const Vec3& t, const Vec3& size) 
     return p;
 }
 
+namespace {
+
+// The new face a clip makes: the points it cut on the plane, ordered counter-clockwise about the
+// normal (outward for the new face), near-duplicates dropped.
+ConvexFace cut_face(const std::array<Vec3, 64>& cut_points, int n_cut, const Vec3& normal,
+                    double eps) {
+    ConvexFace cut;
+    Vec3 centre = Vec3::Zero();
+    for (int i = 0; i < n_cut; ++i) centre += cut_points[i];
+    centre /= double(n_cut);
+    const Vec3 u =
+        (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
+    const Vec3 v = normal.normalized().cross(u);
+    std::array<std::pair<double, int>, 64> by_angle;
+    for (int i = 0; i < n_cut; ++i)
+        by_angle[i] = {std::atan2((cut_points[i] - centre).dot(v), (cut_points[i] - centre).dot(u)),
+                       i};
+    std::sort(by_angle.begin(), by_angle.begin() + n_cut);
+    for (int i = 0; i < n_cut; ++i) {
+        const Vec3& c = cut_points[by_angle[i].second];
+        if (cut.count == 0 || (c - cut.vertex[cut.count - 1]).norm() > eps) push(&cut, c);
+    }
+    if (cut.count >= 3 && (cut.vertex[0] - cut.vertex[cut.count - 1]).norm() <= eps) --cut.count;
+    return cut;
+}
+
+}  // namespace
+
 ConvexPolyhedron clip(const ConvexPolyhedron& poly, const Vec3& normal, double offset, double eps) {
     double max_d = -INFINITY, min_d = INFINITY;
     for (int f = 0; f < poly.count; ++f)
@@ -48,8 +76,7 @@ ConvexPolyhedron clip(const ConvexPolyhedron& poly, const Vec3& normal, double o
     if (min_d >= -eps) return {};                   // nothing inside it
 
     ConvexPolyhedron out;
-    ConvexFace cut;  // points on the plane: the new face's vertices, unordered
-    std::array<Vec3, 64> cut_points;
+    std::array<Vec3, 64> cut_points;  // points on the plane: the new face's vertices, unordered
     int n_cut = 0;
     auto add_cut = [&](const Vec3& p) {
         if (n_cut < int(cut_points.size())) cut_points[n_cut++] = p;
@@ -73,24 +100,7 @@ ConvexPolyhedron clip(const ConvexPolyhedron& poly, const Vec3& normal, double o
         if (kept.count >= 3 && out.count < int(out.face.size())) out.face[out.count++] = kept;
     }
     if (n_cut >= 3 && out.count < int(out.face.size())) {
-        // Order the cut's points counter-clockwise about the normal (outward for the new face).
-        Vec3 centre = Vec3::Zero();
-        for (int i = 0; i < n_cut; ++i) centre += cut_points[i];
-        centre /= double(n_cut);
-        const Vec3 u =
-            (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
-        const Vec3 v = normal.normalized().cross(u);
-        std::array<std::pair<double, int>, 64> by_angle;
-        for (int i = 0; i < n_cut; ++i)
-            by_angle[i] = {
-                std::atan2((cut_points[i] - centre).dot(v), (cut_points[i] - centre).dot(u)), i};
-        std::sort(by_angle.begin(), by_angle.begin() + n_cut);
-        for (int i = 0; i < n_cut; ++i) {
-            const Vec3& c = cut_points[by_angle[i].second];
-            if (cut.count == 0 || (c - cut.vertex[cut.count - 1]).norm() > eps) push(&cut, c);
-        }
-        if (cut.count >= 3 && (cut.vertex[0] - cut.vertex[cut.count - 1]).norm() <= eps)
-            --cut.count;
+        const ConvexFace cut = cut_face(cut_points, n_cut, normal, eps);
         if (cut.count >= 3) out.face[out.count++] = cut;
     }
     return out;

@@ -32,6 +32,36 @@ void compute_errors(std::vector<EvalInstance>* instances,
     });
 }
 
+namespace {
+
+// One annotated instance with its ground-truth box and the prediction made for it, if any.
+EvalInstance annotated_instance(const std::string& split, const std::string& scene, int im_id,
+                                int gt_index, const SceneGtInstance& gt, const ObjectInfo& model,
+                                const std::map<int, std::string>& categories,
+                                const SymmetryModel& symmetry, const Prediction* pred) {
+    EvalInstance e;
+    e.split = split;
+    e.scene = scene;
+    e.im_id = im_id;
+    e.gt_index = gt_index;
+    e.obj_id = gt.obj_id;
+    auto c = categories.find(gt.obj_id);
+    e.category = c != categories.end() ? c->second : "obj_" + std::to_string(gt.obj_id);
+    e.symmetry_class = symmetry.symmetry_class;
+    e.gt = box_pose(model, gt.cam_from_model);
+    if (pred) {
+        e.status = fit_status_name(pred->fit.status);
+        e.posed = pred->fit.ok();
+        e.pred = pred->fit.pose;
+        e.score = pred->fit.score;
+    } else {
+        e.status = "no prediction";
+    }
+    return e;
+}
+
+}  // namespace
+
 EvalInput match_predictions(const std::string& dataset, const PredictionsFile& predictions,
                             IouKind iou_kind, int threads) {
     DatasetLayout layout;
@@ -56,27 +86,14 @@ EvalInput match_predictions(const std::string& dataset, const PredictionsFile& p
                                 "no entry for obj_id " + std::to_string(obj_id) + " of " + gt_path);
                 if (!input.symmetries.count(obj_id))
                     input.symmetries[obj_id] = symmetry_model(model->second);
-                EvalInstance e;
-                e.split = split;
-                e.scene = scene;
-                e.im_id = im_id;
-                e.gt_index = int(g);
-                e.obj_id = obj_id;
-                auto c = categories.find(obj_id);
-                e.category = c != categories.end() ? c->second : "obj_" + std::to_string(obj_id);
-                e.symmetry_class = input.symmetries[obj_id].symmetry_class;
-                e.gt = box_pose(model->second, gts[g].cam_from_model);
-                if (const Prediction* pred = index.find(split, scene, im_id, int(g))) {
+                const Prediction* pred = index.find(split, scene, im_id, int(g));
+                if (pred) {
                     ++matched;
                     if (pred->obj_id != obj_id) ++input.obj_id_mismatches;
-                    e.status = fit_status_name(pred->fit.status);
-                    e.posed = pred->fit.ok();
-                    e.pred = pred->fit.pose;
-                    e.score = pred->fit.score;
-                } else {
-                    e.status = "no prediction";
                 }
-                input.instances.push_back(std::move(e));
+                input.instances.push_back(annotated_instance(split, scene, im_id, int(g), gts[g],
+                                                             model->second, categories,
+                                                             input.symmetries[obj_id], pred));
             }
         }
     }

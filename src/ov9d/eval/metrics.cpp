@@ -59,6 +59,99 @@ struct Candidates {
     std::vector<std::array<std::vector<float>, 7>> value;
 };
 
+// Every posed instance's features under the symmetry models of the group's objects: a pair
+// (j, k) is measured under k's model, so each model's candidates are the instances of its
+// objects (under each discrete copy), and every instance's copy-0 feature under every model is
+// the reference.
+struct RelativeFeatures {
+    std::map<int, int> model_of_obj;  // obj_id → index into models
+    std::vector<const SymmetryModel*> models;
+    std::vector<Candidates> candidates;           // per model
+    std::vector<std::vector<Feature>> reference;  // [model][posed instance]
+};
+
+RelativeFeatures relative_features(const std::vector<const EvalInstance*>& posed,
+                                   const std::map<int, SymmetryModel>& symmetries) {
+    RelativeFeatures r;
+    for (const EvalInstance* e : posed)
+        if (r.model_of_obj.emplace(e->obj_id, int(r.models.size())).second)
+            r.models.push_back(&symmetries.at(e->obj_id));
+    r.candidates.resize(r.models.size());
+    r.reference.assign(r.models.size(), std::vector<Feature>(posed.size()));
+    for (std::size_t m = 0; m < r.models.size(); ++m) {
+        r.candidates[m].continuous = r.models[m]->continuous;
+        r.candidates[m].value.resize(r.models[m]->discrete.size());
+        for (std::size_t i = 0; i < posed.size(); ++i)
+            r.reference[m][i] =
+                rel_feature(*r.models[m], r.models[m]->discrete[0], posed[i]->relative);
+    }
+    for (std::size_t k = 0; k < posed.size(); ++k) {
+        const int m = r.model_of_obj.at(posed[k]->obj_id);
+        Candidates& c = r.candidates[m];
+        c.instance.push_back(int(k));
+        for (std::size_t s = 0; s < r.models[m]->discrete.size(); ++s) {
+            const Feature f =
+                rel_feature(*r.models[m], r.models[m]->discrete[s], posed[k]->relative);
+            for (int field = 0; field < 7; ++field) c.value[s][field].push_back(float(f[field]));
+        }
+    }
+    return r;
+}
+
+// The Rel thresholds as cosines, of the angle (axes) and of the half angle (quaternions), and
+// squared distances in mm.
+struct RelLimits {
+    std::array<float, 3> cos_axis, cos_half, max_mm2;
+};
+
+RelLimits rel_limits() {
+    RelLimits l;
+    for (std::size_t r = 0; r < kRel.size(); ++r) {
+        const double rad = kRel[r][0] * M_PI / 180;
+        l.cos_axis[r] = float(std::cos(rad));
+        l.cos_half[r] = float(std::cos(rad / 2));
+        l.max_mm2[r] = float((10 * kRel[r][1]) * (10 * kRel[r][1]));
+    }
+    return l;
+}
+
+// How many of one model's candidates are within each Rel threshold of the reference feature
+// `ref` (a candidate that is the reference itself counts too). `best` and `dist2` are scratch.
+std::array<int, 3> count_within(const Candidates& c, const Feature& ref, const RelLimits& limits,
+                                std::vector<float>* best, std::vector<float>* dist2) {
+    std::array<float, 7> f;
+    for (int field = 0; field < 7; ++field) f[field] = float(ref[field]);
+    const std::size_t nk = c.instance.size();
+    best->assign(nk, -2.0f);
+    dist2->assign(nk, 0.0f);
+    // The copy closest in rotation; its translation distance.
+    for (std::size_t s = 0; s < c.value.size(); ++s) {
+        const auto& v = c.value[s];
+        for (std::size_t k = 0; k < nk; ++k) {
+            float cosine, d2;
+            if (c.continuous) {
+                cosine = f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k];
+                const float dh = f[3] - v[3][k], dr = f[4] - v[4][k];
+                d2 = dh * dh + dr * dr;
+            } else {
+                cosine =
+                    std::abs(f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k] + f[3] * v[3][k]);
+                const float dx = f[4] - v[4][k], dy = f[5] - v[5][k], dz = f[6] - v[6][k];
+                d2 = dx * dx + dy * dy + dz * dz;
+            }
+            const bool better = cosine > (*best)[k];
+            (*best)[k] = better ? cosine : (*best)[k];
+            (*dist2)[k] = better ? d2 : (*dist2)[k];
+        }
+    }
+    const auto& cos_limit = c.continuous ? limits.cos_axis : limits.cos_half;
+    std::array<int, 3> here{0, 0, 0};
+    for (std::size_t k = 0; k < nk; ++k)
+        for (std::size_t r = 0; r < kRel.size(); ++r)
+            here[r] += (*best)[k] >= cos_limit[r] && (*dist2)[k] <= limits.max_mm2[r];
+    return here;
+}
+
 void relative_precision(const std::vector<const EvalInstance*>& group,
                         const std::map<int, SymmetryModel>& symmetries,
                         std::array<double, kMetricCount>* values) {
@@ -70,75 +163,17 @@ void relative_precision(const std::vector<const EvalInstance*>& group,
     for (const EvalInstance* e : group)
         if (e->posed) posed.push_back(e);
     if (posed.size() < 2) return;
-    // A pair (j, k) is measured under k's model: candidates grouped by model, and every
-    // instance's copy-0 feature under every model as the reference.
-    std::map<int, int> model_of_obj;
-    std::vector<const SymmetryModel*> models;
-    for (const EvalInstance* e : posed)
-        if (model_of_obj.emplace(e->obj_id, int(models.size())).second)
-            models.push_back(&symmetries.at(e->obj_id));
-    std::vector<Candidates> candidates(models.size());
-    std::vector<std::vector<Feature>> reference(models.size(), std::vector<Feature>(posed.size()));
-    for (std::size_t m = 0; m < models.size(); ++m) {
-        candidates[m].continuous = models[m]->continuous;
-        candidates[m].value.resize(models[m]->discrete.size());
-        for (std::size_t i = 0; i < posed.size(); ++i)
-            reference[m][i] = rel_feature(*models[m], models[m]->discrete[0], posed[i]->relative);
-    }
-    for (std::size_t k = 0; k < posed.size(); ++k) {
-        const int m = model_of_obj[posed[k]->obj_id];
-        Candidates& c = candidates[m];
-        c.instance.push_back(int(k));
-        for (std::size_t s = 0; s < models[m]->discrete.size(); ++s) {
-            const Feature f = rel_feature(*models[m], models[m]->discrete[s], posed[k]->relative);
-            for (int field = 0; field < 7; ++field) c.value[s][field].push_back(float(f[field]));
-        }
-    }
-    // Thresholds as cosines: of the angle (axes), of the half angle (quaternions).
-    std::array<float, 3> cos_axis, cos_half, max_mm2;
-    for (std::size_t r = 0; r < kRel.size(); ++r) {
-        const double rad = kRel[r][0] * M_PI / 180;
-        cos_axis[r] = float(std::cos(rad));
-        cos_half[r] = float(std::cos(rad / 2));
-        max_mm2[r] = float((10 * kRel[r][1]) * (10 * kRel[r][1]));
-    }
+    const RelativeFeatures features = relative_features(posed, symmetries);
+    const RelLimits limits = rel_limits();
     std::vector<std::array<int, 3>> counts(posed.size(), {0, 0, 0});
     tbb::parallel_for(std::size_t(0), posed.size(), [&](std::size_t j) {
         std::vector<float> best, dist2;
-        for (std::size_t m = 0; m < models.size(); ++m) {
-            const Candidates& c = candidates[m];
-            std::array<float, 7> f;
-            for (int field = 0; field < 7; ++field) f[field] = float(reference[m][j][field]);
-            const std::size_t nk = c.instance.size();
-            best.assign(nk, -2.0f);
-            dist2.assign(nk, 0.0f);
-            // The copy closest in rotation; its translation distance.
-            for (std::size_t s = 0; s < c.value.size(); ++s) {
-                const auto& v = c.value[s];
-                for (std::size_t k = 0; k < nk; ++k) {
-                    float cosine, d2;
-                    if (c.continuous) {
-                        cosine = f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k];
-                        const float dh = f[3] - v[3][k], dr = f[4] - v[4][k];
-                        d2 = dh * dh + dr * dr;
-                    } else {
-                        cosine = std::abs(f[0] * v[0][k] + f[1] * v[1][k] + f[2] * v[2][k] +
-                                          f[3] * v[3][k]);
-                        const float dx = f[4] - v[4][k], dy = f[5] - v[5][k], dz = f[6] - v[6][k];
-                        d2 = dx * dx + dy * dy + dz * dz;
-                    }
-                    const bool better = cosine > best[k];
-                    best[k] = better ? cosine : best[k];
-                    dist2[k] = better ? d2 : dist2[k];
-                }
-            }
-            const auto& cos_limit = c.continuous ? cos_axis : cos_half;
-            std::array<int, 3> here{0, 0, 0};
-            for (std::size_t k = 0; k < nk; ++k)
-                for (std::size_t r = 0; r < kRel.size(); ++r)
-                    here[r] += best[k] >= cos_limit[r] && dist2[k] <= max_mm2[r];
+        const int own_model = features.model_of_obj.at(posed[j]->obj_id);
+        for (std::size_t m = 0; m < features.models.size(); ++m) {
+            std::array<int, 3> here = count_within(features.candidates[m], features.reference[m][j],
+                                                   limits, &best, &dist2);
             // j itself is among the candidates of its own model, at distance 0.
-            if (m == std::size_t(model_of_obj[posed[j]->obj_id]))
+            if (int(m) == own_model)
                 for (std::size_t r = 0; r < kRel.size(); ++r) here[r] -= 1;
             for (std::size_t r = 0; r < kRel.size(); ++r) counts[j][r] += here[r];
         }
