@@ -23,7 +23,7 @@ struct EvalInstance {
     bool posed = false;  // a prediction with a pose exists
     Pose9D pred;
     double score = 0;
-    std::string status;  // the prediction's, or "no prediction"
+    std::string status;  // the prediction's FitStatus name, or "no prediction"
     // Meaningful when posed: symmetry-aware errors (degrees, mm) and IoU.
     double rotation_deg = 0, translation_mm = 0, iou = 0;
     RigidTransform relative;  // gt⁻¹ ∘ pred, for the relative metrics
