@@ -5,9 +5,13 @@
 #include <string>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
 #include "ov9d/io/predictions.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    // Unknown keys are warned about: quiet, or the log drowns the fuzzer's own output.
+    static const bool quiet = (ov9d::set_log_sink([](const std::string&) {}), true);
+    (void)quiet;
     const std::string text(reinterpret_cast<const char*>(data), size);
     try {
         const ov9d::PredictionsFile f =

@@ -2,10 +2,12 @@
 // its pdf() and the environment map's importance sampling against its pdf(). A mismatch (a
 // wrong Jacobian, a lobe chosen with one probability and weighted with another) biases every
 // MIS-weighted estimate while each function alone still looks plausible.
+#include <gtest/gtest.h>
+
+#include <cctype>
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
+#include <string>
 
 #include "chi2.h"
 #include "ov9d/render/bsdf.h"
@@ -106,7 +108,17 @@ INSTANTIATE_TEST_SUITE_P(
                       BsdfCase{"rough dielectric", params(0, 0.5f), 60},
                       BsdfCase{"glossy metal", params(1, 0.4f), 20},
                       BsdfCase{"rough metal at grazing view", params(1, 1), 80},
-                      BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20}));
+                      BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20}),
+    // Test names from the case names ("rough_dielectric"), not the struct's bytes.
+    [](const ::testing::TestParamInfo<BsdfCase>& info) {
+        std::string name;
+        for (const char* c = info.param.name; *c; ++c)
+            if (std::isalnum(static_cast<unsigned char>(*c)))
+                name += *c;
+            else if (!name.empty() && name.back() != '_')
+                name += '_';
+        return name;
+    });
 
 // A 32×16 lat-long map: dim sky, a bright sun texel, a warm band; luminance × sin θ decides
 // where samples go.

@@ -25,8 +25,9 @@ int render_frame_command(const FrameDatasetJob& job) {
     stage("load", r.load_s, detail);
     stage("bvh", r.bvh_s);
     stage("gt", r.gt_s);
-    char rgb_detail[64];
-    std::snprintf(rgb_detail, sizeof rgb_detail, "%d×%d, %d spp", r.width, r.height, job.spp);
+    char rgb_detail[128];
+    std::snprintf(rgb_detail, sizeof rgb_detail, "%d×%d, %d spp, %lld samples dropped (NaN/Inf)",
+                  r.width, r.height, job.spp, static_cast<long long>(r.dropped_samples));
     stage("rgb", r.rgb_s, rgb_detail);
     char write_detail[96] = "";
     if (r.depth_scale != 0.1)

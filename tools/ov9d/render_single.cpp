@@ -85,6 +85,11 @@ int render_single_command(const SingleOptions& opt) {
             "  %d frames with a depth_scale above the recipe's %g (see scene_camera.json): "
             "their farthest depth would not fit 16 bits\n",
             r.frames_rescaled, job.recipe.depth_scale);
+    if (r.dropped_samples > 0)
+        std::printf(
+            "  %lld radiance samples in %d frames were NaN or infinite and count as black "
+            "(see the warnings)\n",
+            static_cast<long long>(r.dropped_samples), r.frames_with_dropped);
     for (const auto& [name, error] : r.broken)
         std::printf("  skipped %s: %s\n", name.c_str(), error.c_str());
     if (!r.contact_sheet.empty()) std::printf("  contact sheet: %s\n", r.contact_sheet.c_str());

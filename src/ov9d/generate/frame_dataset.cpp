@@ -216,6 +216,7 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     report.width = camera.width;
     report.height = camera.height;
     report.gt_info = images.objects.at(0).gt_info;
+    report.dropped_samples = images.dropped_samples;
 
     start = SteadyClock::now();
     adopt_legacy_output(layout);

@@ -36,6 +36,7 @@ struct FrameDatasetReport {
     std::string unit;        // the unit the mesh was read in, and why ("unit: m (glTF: …)")
     SceneGtInfo gt_info;     // of the object
     double depth_scale = 0;  // the frame's: 0.1, or more when its farthest depth needs it
+    std::int64_t dropped_samples = 0;  // NaN or infinite radiance samples, counted as black
     double load_s = 0, bvh_s = 0, gt_s = 0, rgb_s = 0, write_s = 0, wall_s = 0;
 };
 

@@ -126,7 +126,9 @@ Json objects_entry(const ObjectEntry& entry, const Model& model) {
 struct StageClock {
     std::mutex mutex;
     StageSeconds seconds;
-    int frames_rescaled = 0;  // written with a depth_scale above the recipe's
+    int frames_rescaled = 0;           // written with a depth_scale above the recipe's
+    std::int64_t dropped_samples = 0;  // non-finite radiance samples, counted as black
+    int frames_with_dropped = 0;
     void add(double StageSeconds::*stage, double s) {
         std::lock_guard<std::mutex> lock(mutex);
         seconds.*stage += s;
@@ -134,6 +136,11 @@ struct StageClock {
     void count_rescaled() {
         std::lock_guard<std::mutex> lock(mutex);
         ++frames_rescaled;
+    }
+    void count_dropped(std::int64_t samples) {
+        std::lock_guard<std::mutex> lock(mutex);
+        dropped_samples += samples;
+        ++frames_with_dropped;
     }
 };
 
@@ -150,6 +157,7 @@ void render_views(const EmbreeDevice& device, const DatasetSession& session,
             render_frame(device, frame.setup(), frame.camera(), frame.settings());
         clock->add(&StageSeconds::gt, images.timings.scene_s + images.timings.gt_s);
         clock->add(&StageSeconds::rgb, images.timings.rgb_s);
+        if (images.dropped_samples > 0) clock->count_dropped(images.dropped_samples);
         const auto start = SteadyClock::now();
         // The one annotated object; a ground plane is scenery (no gt entry, no masks).
         const double depth_scale =
@@ -259,6 +267,8 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
     }
     report.seconds = run.clock.seconds;
     report.frames_rescaled = run.clock.frames_rescaled;
+    report.dropped_samples = run.clock.dropped_samples;
+    report.frames_with_dropped = run.clock.frames_with_dropped;
     report.wall_s = seconds_since(start_all);
     return report;
 }

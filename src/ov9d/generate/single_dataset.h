@@ -5,6 +5,7 @@
 // without redoing finished frames and gives the bytes an uninterrupted run gives.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,9 @@ struct SingleDatasetReport {
     int frames_rendered = 0;
     int frames_reused = 0;    // already done by an earlier run
     int frames_rescaled = 0;  // rendered with a depth_scale above the recipe's (far surfaces)
+    // Radiance samples that were NaN or infinite (counted as black), and in how many frames.
+    std::int64_t dropped_samples = 0;
+    int frames_with_dropped = 0;
     int scenes = 0;
     StageSeconds seconds;
     double wall_s = 0;

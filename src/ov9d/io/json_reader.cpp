@@ -145,9 +145,9 @@ const Json& JsonReader::at(const std::string& key) {
     const Json* v = get(key);
     if (!v) {
         const std::string typo = misspelling_of(key);
-        throw Error(state_->source, (context_.empty() ? "" : context_ + ": ") + "missing " +
-                                        path_of(key) +
-                                        (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
+        throw Error(state_->source,
+                    (context_.empty() ? "" : context_ + ": ") + "missing " + path_of(key) +
+                        (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
     }
     return *v;
 }

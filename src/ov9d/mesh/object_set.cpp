@@ -174,8 +174,9 @@ ObjectSet read_object_set_manifest(const std::string& manifest_path) {
     const Json* objects = reader.get("objects");
     if (!objects) {
         const std::string typo = reader.misspelling_of("objects");
-        throw Error(manifest_path, "missing \"objects\"" +
-                                       (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
+        throw Error(
+            manifest_path,
+            "missing \"objects\"" + (typo.empty() ? "" : " (is '" + typo + "' meant to be it?)"));
     }
     if (!objects->is_array())
         throw Error(manifest_path,
