@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/error_text.h"
 #include "common/temp_dir.h"
 #include "ov9d/core/error.h"
 #include "ov9d/io/bop_images.h"
@@ -15,6 +16,8 @@
 
 namespace ov9d {
 namespace {
+
+using test::error_of;
 
 namespace fs = std::filesystem;
 using test::TempDir;
@@ -28,15 +31,6 @@ DatasetLayout layout_at(const std::string& root) {
     layout.root = root;
     layout.rgb_ext = ".png";
     return layout;
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 // A 3×2 frame with one object: its depth (mm) given, everything else small and valid.
@@ -59,6 +53,22 @@ FrameImages tiny_frame(const std::vector<float>& depth_mm) {
     object.gt_info.bbox_obj = object.gt_info.bbox_visib = {0, 0, 2, 1};
     f.objects.push_back(object);
     return f;
+}
+
+// The camera of tiny_frame's images (K does not matter to the session).
+Camera tiny_camera() {
+    Camera camera = ycbv_camera();
+    camera.width = 3;
+    camera.height = 2;
+    return camera;
+}
+
+ObjectInfo cube_info() {
+    ObjectInfo info;
+    info.obj_id = 1;
+    info.bbox_size_mm = Vec3(10, 10, 10);
+    info.bbox_min_mm = Vec3(-5, -5, -5);
+    return info;
 }
 
 TEST(DatasetSession, ClaimsNewEmptyAndOwnFoldersAndRefusesOthers) {
@@ -94,13 +104,8 @@ TEST(DatasetSession, ForcedClaimDropsTheRecordsOfTheOtherRun) {
     TempDir dir;
     const DatasetLayout layout = layout_at(dir.file("ds"));
     const FrameId frame{"train", "obj_000", 0};
-    Camera camera = ycbv_camera();
-    camera.width = 3;
-    camera.height = 2;
-    ObjectInfo info;
-    info.obj_id = 1;
-    info.bbox_size_mm = Vec3(10, 10, 10);
-    info.bbox_min_mm = Vec3(-5, -5, -5);
+    const Camera camera = tiny_camera();
+    const ObjectInfo info = cube_info();
     {
         DatasetSession s(layout, identity(64), false);
         s.write_frame(frame, tiny_frame(std::vector<float>(6, 500.0f)), camera, 0.1,
@@ -116,13 +121,8 @@ TEST(DatasetSession, DepthScaleGrowsOnlyWhenTheFarthestDepthWouldClamp) {
     TempDir dir;
     const DatasetLayout layout = layout_at(dir.file("ds"));
     DatasetSession s(layout, identity(64), false);
-    Camera camera = ycbv_camera();
-    camera.width = 3;
-    camera.height = 2;
-    ObjectInfo info;
-    info.obj_id = 1;
-    info.bbox_size_mm = Vec3(10, 10, 10);
-    info.bbox_min_mm = Vec3(-5, -5, -5);
+    const Camera camera = tiny_camera();
+    const ObjectInfo info = cube_info();
     // 6553.5 mm is the last depth 0.1 holds; 24,700 mm (a 5 m truck at 5 diagonals) needs 0.5.
     const std::vector<float> near = {0, 500, 6553.4f, 1000, 1000, 1000};
     const std::vector<float> far = {0, 500, 24700, 1000, 1000, 1000};
@@ -150,9 +150,7 @@ TEST(DatasetSession, AChangedObjectIsRefusedUnlessForcedAndThenItsFramesAreForgo
     model.info.bbox_min_mm = Vec3(-1, -1, 0);
     model.info.bbox_size_mm = Vec3(2, 2, 0);
     const Json bottle = {{"name", "bottle_001"}}, can = {{"name", "can_001"}};
-    Camera camera = ycbv_camera();
-    camera.width = 3;
-    camera.height = 2;
+    const Camera camera = tiny_camera();
     const FrameId frame{"train", "bottle_001_000", 0};
     {
         DatasetSession s(layout, identity(64), false);

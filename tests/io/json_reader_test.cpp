@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error_text.h"
 #include "ov9d/core/error.h"
 #include "ov9d/core/log.h"
 #include "ov9d/io/bop_json.h"
@@ -15,14 +16,7 @@
 namespace ov9d {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::error_of;
 
 TEST(JsonReader, ReadsTypedValuesAndDefaults) {
     const Json json = parse_json(

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ov9d/core/log.h"
+#include "ov9d/core/stopwatch.h"
 
 namespace ov9d {
 
@@ -67,8 +68,7 @@ void Progress::finish() {
 }
 
 void Progress::print(bool final_line) {
-    double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double elapsed = seconds_since(start_);
     std::string line = format(label_, done_.load(), total_, unit_, elapsed);
     if (tty_) {
         std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), final_line ? "\n" : "");

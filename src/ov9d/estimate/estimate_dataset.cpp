@@ -1,6 +1,5 @@
 #include "ov9d/estimate/estimate_dataset.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -10,6 +9,7 @@
 
 #include "ov9d/core/error.h"
 #include "ov9d/core/rng.h"
+#include "ov9d/core/stopwatch.h"
 #include "ov9d/estimate/nocs_corruption.h"
 #include "ov9d/estimate/nocs_fit.h"
 #include "ov9d/estimate/observation.h"
@@ -29,8 +29,6 @@ const char* estimate_method_name(EstimateMethod m) {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // One image to estimate: where it is and its instances.
 struct ImageTask {
@@ -147,7 +145,7 @@ InstanceFit estimate_instance(const EstimateJob& job, const DatasetLayout& layou
     const NocsImage* nocs = predicted            ? &*predicted
                             : image.dataset_nocs ? &*image.dataset_nocs
                                                  : nullptr;
-    const Clock::time_point start = Clock::now();
+    const auto start = SteadyClock::now();
     InstanceObservation obs = observe(task, image.depth, mask, nocs, predicted.has_value());
     if (std::optional<InstanceFit> problem = observation_problem(obs, with_nocs)) return *problem;
     InstanceFit fit;
@@ -161,7 +159,7 @@ InstanceFit estimate_instance(const EstimateJob& job, const DatasetLayout& layou
     } else {
         fit = fit_pca(obs.points_cam_mm, job.pca);
     }
-    *time_s = std::chrono::duration<double>(Clock::now() - start).count();
+    *time_s = seconds_since(start);
     return fit;
 }
 
@@ -229,7 +227,7 @@ Json job_options(const EstimateJob& job) {
 }  // namespace
 
 EstimateReport estimate_dataset(const EstimateJob& job) {
-    const Clock::time_point start = Clock::now();
+    const auto start = SteadyClock::now();
     if (job.method == EstimateMethod::Nocs && job.nocs != "gt") {
         std::error_code ec;
         if (!fs::is_directory(job.nocs, ec))
@@ -265,7 +263,7 @@ EstimateReport estimate_dataset(const EstimateJob& job) {
             report.fit_s += p.time_s;
             report.file.predictions.push_back(std::move(p));
         }
-    report.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    report.wall_s = seconds_since(start);
     return report;
 }
 

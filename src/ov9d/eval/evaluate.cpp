@@ -1,6 +1,5 @@
 #include "ov9d/eval/evaluate.h"
 
-#include <chrono>
 #include <filesystem>
 
 #include "ov9d/core/error.h"
@@ -38,7 +37,7 @@ std::vector<CurvePanel> report_curve_panels(const EvalReport& report) {
 }
 
 EvalOutcome evaluate(const EvalJob& job) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     const PredictionsFile predictions = read_predictions_json(job.predictions);
     EvalOutcome o;
     o.input = match_predictions(job.dataset, predictions, job.iou_kind, job.threads);

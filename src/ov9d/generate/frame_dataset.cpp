@@ -169,6 +169,23 @@ Camera place_camera(const FrameDatasetJob& job, double diagonal_mm) {
     return camera;
 }
 
+// Through the dataset session: the model, the frame, its scene, the root files; then the preview.
+// Returns the frame's depth_scale.
+double write_frame_dataset(const DatasetLayout& layout, const FrameDatasetJob& job,
+                           const Model& model, const Camera& camera, const FrameImages& images) {
+    adopt_legacy_output(layout);
+    check_same_object(layout, model.info.name, job.force);
+    const std::string scene = model.info.name + "_000";
+    DatasetSession session(layout, identity(), job.force);
+    session.register_object(model, objects_entry(job, model.info), "train", {scene});
+    const double depth_scale = session.write_frame({"train", scene, 0}, images, camera, kDepthScale,
+                                                   {{&model.info, camera.cam_from_world}});
+    session.write_scene("train", scene);
+    session.write_root_files(camera_json_of(camera, kDepthScale), {model.info.category});
+    write_frame_preview((fs::path(layout.root) / "preview.png").string(), images);
+    return depth_scale;
+}
+
 }  // namespace
 
 FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
@@ -179,7 +196,6 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     DatasetLayout layout;
     layout.root = job.out;
     layout.rgb_ext = rgb_extension(parse_rgb_format(job.rgb));
-    const std::string scene = report.name + "_000";
     if (!fs::exists(fs::path(layout.root) / kLegacyFrameMarker)) {
         DatasetSession::check(layout, identity(), job.force);
         check_same_object(layout, report.name, job.force);
@@ -219,16 +235,7 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     report.dropped_samples = images.dropped_samples;
 
     start = SteadyClock::now();
-    adopt_legacy_output(layout);
-    check_same_object(layout, report.name, job.force);
-    DatasetSession session(layout, identity(), job.force);
-    session.register_object(model, objects_entry(job, model.info), "train", {scene});
-    const FrameId frame{"train", scene, 0};
-    report.depth_scale = session.write_frame(frame, images, camera, kDepthScale,
-                                             {{&model.info, camera.cam_from_world}});
-    session.write_scene("train", scene);
-    session.write_root_files(camera_json_of(camera, kDepthScale), {model.info.category});
-    write_frame_preview((fs::path(layout.root) / "preview.png").string(), images);
+    report.depth_scale = write_frame_dataset(layout, job, model, camera, images);
     report.write_s = seconds_since(start);
     report.wall_s = seconds_since(start_all);
     return report;

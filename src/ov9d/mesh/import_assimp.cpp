@@ -393,6 +393,70 @@ DeclaredUnit declared_unit(const aiScene& scene, const std::string& path) {
     return out;
 }
 
+// The file as assimp reads it, or an error that says what kind of file it is not.
+const aiScene* read_scene(Assimp::Importer* importer, const MessageCapture& capture,
+                          const std::string& path) {
+    // Node transforms are applied by the walk below, not by aiProcess_PreTransformVertices, so
+    // that a mirroring node keeps outward faces and a mesh without nodes counts as no triangles.
+    // No aiProcess_JoinIdenticalVertices: it merges a NaN vertex into a neighbour (NaN compares
+    // false), hiding it; MeshBuilder welds exact duplicates instead. No normal generation
+    // either: a mesh without normals keeps none, and the renderer shades it flat.
+    const unsigned flags =
+        aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+    const aiScene* scene = importer->ReadFile(path, flags);
+    if (scene == nullptr) {
+        const std::string message = importer->GetErrorString();
+        if (contains(message, "no faces") || contains(message, "orphaned"))
+            throw Error(path,
+                        "has no triangles (a point cloud, or only lines?); assimp: " + message);
+        if (contains(message, "bad_alloc"))
+            throw Error(path, "assimp ran out of memory reading it (a corrupt element count?)");
+        throw Error(path, "assimp could not read it: " + message);
+    }
+    for (const std::string& message : capture.messages)
+        if (contains(message, "out of range")) throw Error(path, "assimp: " + message);
+    return scene;
+}
+
+// Depth-first over the node tree, world_from_node composed on the way down from
+// `file_from_assimp` (which undoes a unit scale assimp applied to the root).
+void add_node_meshes(const aiScene& scene, const Eigen::Matrix4d& file_from_assimp,
+                     const std::vector<unsigned>& uv_channels, MeshBuilder* builder,
+                     const std::string& path) {
+    std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack;
+    if (scene.mRootNode) stack.emplace_back(scene.mRootNode, file_from_assimp);
+    while (!stack.empty()) {
+        auto [node, parent] = stack.back();
+        stack.pop_back();
+        const Eigen::Matrix4d world_from_node = parent * to_eigen(node->mTransformation);
+        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+            const unsigned m = node->mMeshes[i];
+            if (m >= scene.mNumMeshes) throw Error(path, "a node names a mesh that is missing");
+            const aiMesh& mesh = *scene.mMeshes[m];
+            if (mesh.mMaterialIndex >= builder->mesh().materials.size())
+                throw Error(path, "a mesh names a material that is missing");
+            add_mesh(mesh, world_from_node, uv_channels[mesh.mMaterialIndex], builder, path);
+        }
+        for (unsigned c = node->mNumChildren; c-- > 0;)
+            stack.emplace_back(node->mChildren[c], world_from_node);
+    }
+}
+
+// Assimp's warnings, each once and at most five: repeats (one per bad face) would drown the log.
+void report_assimp_messages(const MessageCapture& capture, const std::string& path) {
+    std::vector<std::string> shown;
+    for (const std::string& message : capture.messages) {
+        if (std::find(shown.begin(), shown.end(), message) != shown.end()) continue;
+        if (harmless(message)) continue;
+        if (shown.size() == 5) {
+            warn(path, "assimp: more warnings not shown");
+            break;
+        }
+        shown.push_back(message);
+        warn(path, "assimp: " + message);
+    }
+}
+
 }  // namespace
 
 bool assimp_reads_extension(const std::string& extension) {
@@ -405,25 +469,7 @@ Mesh import_with_assimp(const std::string& path) {
     install_assimp_log_stream();
     MessageCapture capture;
     Assimp::Importer importer;
-    // Node transforms are applied by the walk below, not by aiProcess_PreTransformVertices, so
-    // that a mirroring node keeps outward faces and a mesh without nodes counts as no triangles.
-    // No aiProcess_JoinIdenticalVertices: it merges a NaN vertex into a neighbour (NaN compares
-    // false), hiding it; MeshBuilder welds exact duplicates instead. No normal generation
-    // either: a mesh without normals keeps none, and the renderer shades it flat.
-    const unsigned flags =
-        aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
-    const aiScene* scene = importer.ReadFile(path, flags);
-    if (scene == nullptr) {
-        const std::string message = importer.GetErrorString();
-        if (contains(message, "no faces") || contains(message, "orphaned"))
-            throw Error(path,
-                        "has no triangles (a point cloud, or only lines?); assimp: " + message);
-        if (contains(message, "bad_alloc"))
-            throw Error(path, "assimp ran out of memory reading it (a corrupt element count?)");
-        throw Error(path, "assimp could not read it: " + message);
-    }
-    for (const std::string& message : capture.messages)
-        if (contains(message, "out of range")) throw Error(path, "assimp: " + message);
+    const aiScene* scene = read_scene(&importer, capture, path);
 
     Mesh collected;
     TextureTable textures(scene, path, &collected);
@@ -434,43 +480,13 @@ Mesh import_with_assimp(const std::string& path) {
     if (collected.materials.empty()) collected.materials.push_back(Material{"default"});
 
     const DeclaredUnit declared = declared_unit(*scene, path);
-
     MeshBuilder builder(path);
     builder.mesh().materials = std::move(collected.materials);
     builder.mesh().textures = std::move(collected.textures);
-
-    // Depth-first over the node tree, world_from_node composed on the way down.
-    std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack;
     Eigen::Matrix4d file_from_assimp = Eigen::Matrix4d::Identity();
     file_from_assimp.topLeftCorner<3, 3>() /= declared.applied_scale;
-    if (scene->mRootNode) stack.emplace_back(scene->mRootNode, file_from_assimp);
-    while (!stack.empty()) {
-        auto [node, parent] = stack.back();
-        stack.pop_back();
-        const Eigen::Matrix4d world_from_node = parent * to_eigen(node->mTransformation);
-        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-            const unsigned m = node->mMeshes[i];
-            if (m >= scene->mNumMeshes) throw Error(path, "a node names a mesh that is missing");
-            const aiMesh& mesh = *scene->mMeshes[m];
-            if (mesh.mMaterialIndex >= builder.mesh().materials.size())
-                throw Error(path, "a mesh names a material that is missing");
-            add_mesh(mesh, world_from_node, uv_channels[mesh.mMaterialIndex], &builder, path);
-        }
-        for (unsigned c = node->mNumChildren; c-- > 0;)
-            stack.emplace_back(node->mChildren[c], world_from_node);
-    }
-    // Repeats (one per bad face) would drown the rest of the log.
-    std::vector<std::string> shown;
-    for (const std::string& message : capture.messages) {
-        if (std::find(shown.begin(), shown.end(), message) != shown.end()) continue;
-        if (harmless(message)) continue;
-        if (shown.size() == 5) {
-            warn(path, "assimp: more warnings not shown");
-            break;
-        }
-        shown.push_back(message);
-        warn(path, "assimp: " + message);
-    }
+    add_node_meshes(*scene, file_from_assimp, uv_channels, &builder, path);
+    report_assimp_messages(capture, path);
     Mesh mesh = builder.finish();
     mesh.unit = declared.unit;
     return mesh;

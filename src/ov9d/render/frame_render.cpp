@@ -40,16 +40,16 @@ FrameImages render_frame(const EmbreeDevice& device, const FrameSetup& setup, co
     out.width = camera.width;
     out.height = camera.height;
 
-    auto start = std::chrono::steady_clock::now();
+    auto start = SteadyClock::now();
     const FrameScene scene(device, setup.instances, setup.rect_lights);
     const LightSet lights(scene, setup.point_lights, *setup.environment);
     out.timings.scene_s = seconds_since(start);
 
-    start = std::chrono::steady_clock::now();
+    start = SteadyClock::now();
     GtImages gt = render_gt(scene, camera);
     out.timings.gt_s = seconds_since(start);
 
-    start = std::chrono::steady_clock::now();
+    start = SteadyClock::now();
     out.rgb_linear =
         render_rgb(scene, camera, lights, *setup.environment, setup.background, settings);
     out.timings.rgb_s = seconds_since(start);
