@@ -3,6 +3,8 @@
 // the same bytes whatever --jobs, pass `ov9d check`, and show what the recipe asked for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -145,6 +147,8 @@ TEST_F(RenderSingleBackgrounds, AGroundPlaneIsSeenBelowTheObjectButIsNotAnnotate
             for (int x = 0; x < depth.width; ++x)
                 ground += depth.at(x, depth.height - 1) > 0 && !mask.at(x, depth.height - 1);
             EXPECT_EQ(ground, depth.width);
+            // The plane's far edge is depth too: it never clamps (the frame's depth_scale grows).
+            EXPECT_EQ(std::count(depth.pixels.begin(), depth.pixels.end(), 65535), 0);
         }
     // A camera allowed below the plane would see its underside: refused, naming the key.
     const fs::path below = write_recipe(
