@@ -78,7 +78,8 @@ TEST(PredictionIndex, NoSplitAndAUniqueSceneNameMatchesThatScenesSplit) {
     EXPECT_EQ(index.find("", "mug_001_000", 0, 0), nullptr);
     EXPECT_EQ(index.find("test", "mug_001_000", 0, 0), nullptr);
     // Scenes at the dataset root have the split "": found there.
-    const PredictionIndex root({without_split("000007", 1, 0, 23)}, {{"", "000007"}}, "p.json");
+    const std::vector<Prediction> at_root = {without_split("000007", 1, 0, 23)};
+    const PredictionIndex root(at_root, {{"", "000007"}}, "p.json");
     ASSERT_NE(root.find("", "000007", 1, 0), nullptr);
     EXPECT_EQ(root.find("", "000007", 1, 0)->obj_id, 23);
 }

@@ -54,9 +54,13 @@ PredictionsFile parse_predictions_json(const Json& json, const std::string& sour
 // on a split-less prediction whose scene name stands in several splits of the dataset.
 class PredictionIndex {
   public:
+    // Keeps pointers into `predictions`, which must outlive the index.
     PredictionIndex(const std::vector<Prediction>& predictions,
                     const std::vector<std::pair<std::string, std::string>>& dataset_scenes,
                     const std::string& source);
+    PredictionIndex(std::vector<Prediction>&& temporary,
+                    const std::vector<std::pair<std::string, std::string>>& dataset_scenes,
+                    const std::string& source) = delete;
     // The prediction for an instance, or nullptr.
     const Prediction* find(const std::string& split, const std::string& scene, int im_id,
                            int gt_index) const;
