@@ -60,7 +60,8 @@ TEST(PredictionIndex, AGivenSplitIsMatchedExactly) {
     EXPECT_EQ(index.find("val", "mug_001_000", 3, 0), nullptr);
     EXPECT_EQ(index.find("train", "mug_001_000", 4, 0), nullptr);
     // A split the dataset does not have is kept under its name and matches nothing there.
-    const PredictionIndex elsewhere({prediction("val", "mug_001_000", 3, 0)}, scenes, "p.json");
+    const std::vector<Prediction> in_val = {prediction("val", "mug_001_000", 3, 0)};
+    const PredictionIndex elsewhere(in_val, scenes, "p.json");
     EXPECT_EQ(elsewhere.find("train", "mug_001_000", 3, 0), nullptr);
     EXPECT_EQ(elsewhere.find("test", "mug_001_000", 3, 0), nullptr);
 }
