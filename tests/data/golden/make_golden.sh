@@ -5,11 +5,11 @@
 # of bytes on purpose: tests/data/golden/make_golden.sh build/ov9d OUT_DIR, then copy
 # OUT_DIR/*.sha256 here, and say in the commit which files changed and why.
 set -euo pipefail
-ov9d=$1
-out=$2
+ov9d=$(realpath "$1")
+mkdir -p "$2"
+out=$(cd "$2" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
-mkdir -p "$out"
 digest() {  # folder → sorted digests of its files
     (cd "$1" && find . -type f -not -path './.ov9d/*' | LC_ALL=C sort | sed 's|^\./||' |
         xargs -d '\n' sha256sum)
@@ -18,7 +18,9 @@ rm -rf "$out/single" "$out/frame"
 "$ov9d" render single --objects "$root/examples/objects" --recipe "$here/recipe.json" \
     --annotations "$root/annotations" --views 2 --out "$out/single" >/dev/null 2>&1
 digest "$out/single" >"$out/render_single.sha256"
-"$ov9d" render frame --object "$root/tests/data/meshes/fuze.obj" --unit m --out "$out/frame" \
-    --spp 4 --width 160 --height 120 >/dev/null 2>&1
+# objects.json keeps --object as given: relative to the checkout, so the bytes do not depend on
+# where it is.
+(cd "$root" && "$ov9d" render frame --object tests/data/meshes/fuze.obj --unit m \
+    --out "$out/frame" --spp 4 --width 160 --height 120 >/dev/null 2>&1)
 digest "$out/frame" >"$out/render_frame.sha256"
 echo "wrote $out/render_single.sha256 and $out/render_frame.sha256"
