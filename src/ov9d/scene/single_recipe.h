@@ -9,18 +9,9 @@
 
 #include "ov9d/core/camera.h"
 #include "ov9d/io/bop_json.h"
+#include "ov9d/scene/recipe_fields.h"
 
 namespace ov9d {
-
-// Uniform in [lo, hi]; lo == hi is a constant. JSON: a number or [lo, hi].
-struct Range {
-    double lo = 0, hi = 0;
-};
-
-// Each channel uniform in [lo[c], hi[c]]. JSON: "<key>_min" and "<key>_max" arrays of 3.
-struct ColorRange {
-    std::array<double, 3> lo{1, 1, 1}, hi{1, 1, 1};
-};
 
 enum class LightType { Rect, Point };
 enum class BackgroundType { Environment, Constant, Images, Ground };
@@ -47,12 +38,13 @@ struct BackgroundRecipe {
     std::string images_folder;               // images: one image per view at random
 };
 
-struct SingleRecipe {
+// The camera and the render settings (spp, max_depth, clamp_indirect, depth_scale, rgb, seed)
+// come from ImageRecipe.
+struct SingleRecipe : ImageRecipe {
     std::string source;  // the recipe file, for messages
     std::string split = "train";
     int views = 1000;            // per object
     int views_per_scene = 1000;  // scene folder <name>_<part> holds views [part·n, part·n + n)
-    Camera camera;               // K and size; cam_from_world is drawn per view
     // The model frame's up (OmniObject3D: +y), as the recipe gives it (kept unnormalised so
     // that to_json gives back the recipe's own numbers; normalising is not idempotent in
     // floating point). Use up_unit().
@@ -64,12 +56,6 @@ struct SingleRecipe {
     LightsRecipe lights;
     EnvironmentRecipe environment;
     BackgroundRecipe background;
-    int spp = 64;
-    int max_depth = 4;
-    double clamp_indirect = 10;  // Cycles' default "Clamp Indirect"; 0 = off (unbiased)
-    double depth_scale = 0.1;    // mm per depth PNG unit
-    std::string rgb = "jpg";     // "jpg" (quality 95) or "png"
-    std::uint64_t seed = 0;
 };
 
 // Parses and validates a recipe: unknown keys, wrong types and out-of-range values (views < 1,

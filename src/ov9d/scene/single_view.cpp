@@ -5,29 +5,13 @@
 
 #include "ov9d/core/rng.h"
 #include "ov9d/scene/look_at.h"
+#include "ov9d/scene/sampling.h"
 
 namespace ov9d {
 
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-
-double draw(Rng& rng, const Range& r) {
-    return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi);
-}
-
-Vec3 draw(Rng& rng, const ColorRange& c) {
-    Vec3 out;
-    for (int i = 0; i < 3; ++i)
-        out[i] = c.lo[size_t(i)] == c.hi[size_t(i)] ? c.lo[size_t(i)]
-                                                    : rng.uniform(c.lo[size_t(i)], c.hi[size_t(i)]);
-    return out;
-}
-
-int draw_integer(Rng& rng, const Range& r) {
-    const int lo = int(r.lo), hi = int(r.hi);
-    return lo + int(rng.below(std::uint32_t(hi - lo + 1)));
-}
 
 // Area-uniform on the band of the sphere between two elevations: sin(elevation) is uniform.
 Vec3 draw_direction(Rng& rng, const Range& elevation_deg, const Vec3& up) {
