@@ -44,6 +44,13 @@ enum class RngPurpose : std::uint64_t {
     PixelSamples = 5,
     Noise = 6,
     Ransac = 7,
+    // Multi-object scenes (scene/multi_scene.h); keyed by scene index, then slot or capture.
+    SceneObjects = 8,    // which objects and distractors stand in the scene
+    SceneMaterials = 9,  // each object slot's roughness and specular level
+    SceneRoom = 10,      // the room's texture
+    SceneLights = 11,    // the ceiling panel and the point light
+    Placement = 12,      // each slot's initial pose, per placement attempt
+    Capture = 13,        // each capture's camera, per attempt
 };
 
 // A small stream generator (PCG32 output on a 64-bit LCG state) seeded from a key hash.
@@ -55,6 +62,9 @@ class Rng {
     }
     Rng(std::uint64_t seed, RngPurpose purpose, std::uint64_t a, std::uint64_t b = 0)
         : Rng(hash_keys({seed, static_cast<std::uint64_t>(purpose), a, b})) {}
+    // Three keys after the purpose: (scene, slot or capture, attempt).
+    Rng(std::uint64_t seed, RngPurpose purpose, std::uint64_t a, std::uint64_t b, std::uint64_t c)
+        : Rng(hash_keys({seed, static_cast<std::uint64_t>(purpose), a, b, c})) {}
 
     std::uint32_t next_u32() {
         std::uint64_t old = state_;
