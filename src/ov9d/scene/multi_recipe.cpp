@@ -184,7 +184,7 @@ MultiRecipe parse_multi_recipe(const Json& json, const std::string& source) {
     r.materials = read_materials(o.child("materials"));
     r.room = read_room_recipe(o.child("room"), source);
     r.placement = read_placement(o.child("placement"), r.room);
-    r.physics = read_physics_settings(o.child("physics"));
+    r.physics = read_physics_recipe(o.child("physics"));
     r.lights = read_lights(o.child("lights"));
     r.captures = read_captures(o.child("captures"), r.objects);
     read_scene_counts(o, r);

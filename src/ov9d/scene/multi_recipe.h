@@ -10,7 +10,7 @@
 #include <string>
 
 #include "ov9d/io/bop_json.h"
-#include "ov9d/scene/physics_settings.h"
+#include "ov9d/scene/physics_recipe.h"
 #include "ov9d/scene/recipe_fields.h"
 #include "ov9d/scene/room_recipe.h"
 
@@ -99,7 +99,7 @@ struct MultiRecipe : ImageRecipe {
     DistractorsRecipe distractors;
     MaterialsRecipe materials;
     PlacementRecipe placement;
-    PhysicsSettings physics;
+    PhysicsRecipe physics;
     RoomRecipe room;
     SceneLightsRecipe lights;
     CapturesRecipe captures;

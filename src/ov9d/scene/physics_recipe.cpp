@@ -1,4 +1,4 @@
-#include "ov9d/scene/physics_settings.h"
+#include "ov9d/scene/physics_recipe.h"
 
 namespace ov9d {
 
@@ -30,8 +30,8 @@ int count(JsonReader& o, const char* key, int fallback, int max) {
 
 }  // namespace
 
-PhysicsSettings read_physics_settings(JsonReader o) {
-    PhysicsSettings p;
+PhysicsRecipe read_physics_recipe(JsonReader o) {
+    PhysicsRecipe p;
     p.collision_margin_mm = non_negative(o, "collision_margin_mm", p.collision_margin_mm);
     p.friction = non_negative(o, "friction", p.friction);
     p.linear_damping = fraction(o, "linear_damping", p.linear_damping);
@@ -52,7 +52,7 @@ PhysicsSettings read_physics_settings(JsonReader o) {
     return p;
 }
 
-Json to_json(const PhysicsSettings& p) {
+Json to_json(const PhysicsRecipe& p) {
     return Json{{"collision_margin_mm", p.collision_margin_mm},
                 {"friction", p.friction},
                 {"linear_damping", p.linear_damping},

@@ -8,7 +8,7 @@
 
 namespace ov9d {
 
-struct PhysicsSettings {
+struct PhysicsRecipe {
     double collision_margin_mm = 1;  // enable_rigidbody's default collision_margin, 0.001 m
     double friction = 100;           // objects and room alike
     double linear_damping = 0.99;    // fraction of velocity lost per second (Bullet's meaning)
@@ -29,7 +29,7 @@ struct PhysicsSettings {
 };
 
 // Reads the `physics` object (every key optional); out-of-range values throw naming the key.
-PhysicsSettings read_physics_settings(JsonReader o);
-Json to_json(const PhysicsSettings& physics);
+PhysicsRecipe read_physics_recipe(JsonReader o);
+Json to_json(const PhysicsRecipe& physics);
 
 }  // namespace ov9d
