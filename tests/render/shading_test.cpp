@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "ov9d/core/error.h"
 #include "ov9d/render/embree_device.h"
+#include "ov9d/render/frame_scene.h"
 #include "render_test_util.h"
 
 namespace ov9d {
@@ -43,6 +45,37 @@ TEST(Shading, GltfMetallicRoughnessPassesThrough) {
     EXPECT_FLOAT_EQ(sp.bsdf.roughness, 0.25f);
     EXPECT_TRUE(sp.ng.isApprox(Vec3::UnitZ()));
     EXPECT_TRUE(sp.p.isApprox(Vec3(0, 0, 0)));
+}
+
+}  // namespace
+}  // namespace ov9d
+
+namespace ov9d {
+namespace {
+
+// An instance's own surfaces replace its mesh's where it is shaded, so one BVH serves objects
+// whose surfaces differ from scene to scene.
+TEST(Shading, InstanceMaterialsReplaceTheMeshs) {
+    Mesh mesh = test::square_mesh(10);
+    mesh.materials[0].roughness = 0.9f;
+    mesh.materials[0].base_color_factor = Eigen::Vector4f(0.2f, 0.4f, 0.6f, 1);
+    EmbreeDevice device;
+    const ShapeBvh shape(device, mesh);
+    SurfaceHit hit;
+    hit.prim = 0;
+    hit.material = 0;
+    hit.ng_model = hit.ns_model = Vec3::UnitZ();
+    std::vector<Material> own = mesh.materials;
+    own[0].roughness = 0.1f;
+    const ShadingPoint mesh_sp = shade(shape, hit, RigidTransform{});
+    const ShadingPoint own_sp = shade(shape, hit, RigidTransform{}, &own);
+    EXPECT_FLOAT_EQ(mesh_sp.bsdf.roughness, 0.9f);
+    EXPECT_FLOAT_EQ(own_sp.bsdf.roughness, 0.1f);
+    EXPECT_EQ(own_sp.bsdf.base_color, mesh_sp.bsdf.base_color);
+    // A list that does not match the mesh's is refused when the frame is made.
+    std::vector<Material> wrong(2);
+    RenderInstance inst{&shape, RigidTransform{}, false, &wrong};
+    EXPECT_THROW(FrameScene(device, {inst}), Error);
 }
 
 }  // namespace

@@ -26,6 +26,8 @@ FrameScene::FrameScene(const EmbreeDevice& device, std::vector<RenderInstance> i
         if (!inst.shape) throw Error("render", "instance without a shape");
         if (!is_finite(inst.cam_from_model))
             throw Error("render", "instance transform is not finite");
+        if (inst.materials && inst.materials->size() != inst.shape->materials().size())
+            throw Error("render", "instance materials do not match its mesh's");
     }
     for (const RectLight& light : rect_lights_)
         if (!(light.area() > 0) || !light.corner.allFinite())

@@ -17,6 +17,10 @@ struct RenderInstance {
     const ShapeBvh* shape = nullptr;
     RigidTransform cam_from_model;
     bool scenery = false;  // seen and lit, but not an annotated object (no mask, no NOCS)
+    // This instance's own surfaces, in place of its mesh's (same count and order; textures are
+    // still the mesh's): one BVH serves objects whose surfaces a scene draws anew. Emission
+    // stays the mesh's, as the light sampler found it.
+    const std::vector<Material>* materials = nullptr;
 };
 
 // A one-sided rectangle light: emits `radiance` from the side its normal (edge_u × edge_v)

@@ -89,7 +89,7 @@ class PathTracer {
             const SurfaceHit hit =
                 inst.shape->refine_hit(model_from_cam * path.org, model_from_cam.R * path.dir,
                                        int(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar);
-            const ShadingPoint sp = shade(*inst.shape, hit, inst.cam_from_model);
+            const ShadingPoint sp = shade(*inst.shape, hit, inst.cam_from_model, inst.materials);
             if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, hit, sp);
             if (depth + 1 >= settings_.max_depth) break;
 

@@ -31,8 +31,9 @@ Rgb f0_from_mtl_specular(const Eigen::Vector3f& ks) {
 }
 
 ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
-                   const RigidTransform& cam_from_model) {
-    const auto& materials = shape.materials();
+                   const RigidTransform& cam_from_model,
+                   const std::vector<Material>* instance_materials) {
+    const auto& materials = instance_materials ? *instance_materials : shape.materials();
     const Material& m = (hit.material >= 0 && hit.material < int(materials.size()))
                             ? materials[hit.material]
                             : default_material();

@@ -15,9 +15,11 @@ struct ShadingPoint {
     Rgb emission = Rgb::Zero();
 };
 
-// `hit` in the model frame of an instance placed by cam_from_model.
+// `hit` in the model frame of an instance placed by cam_from_model; `materials` in place of the
+// shape's own when given (RenderInstance::materials).
 ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
-                   const RigidTransform& cam_from_model);
+                   const RigidTransform& cam_from_model,
+                   const std::vector<Material>* materials = nullptr);
 
 // OBJ/MTL's Phong terms on the metallic-roughness model the way Blender's OBJ importer maps them
 // (so renders compare with BlenderProc's): a dielectric with specular = Ks, i.e. F0 = 0.08·Ks,
