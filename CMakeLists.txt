@@ -36,6 +36,8 @@ find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Debian's BulletConfig.cmake holds broken relative include paths; pkg-config's are right.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 
 # The library, one static target per stage (docs/conventions.md, "Stages"). A stage compiles
 # against an include folder that holds only itself and the stages it declares (symbolic links
@@ -77,8 +79,9 @@ ov9d_stage(io DEPENDS core PUBLIC_LIBS nlohmann_json::nlohmann_json PkgConfig::O
 ov9d_stage(mesh DEPENDS core io PRIVATE_LIBS TinyGLTF::TinyGLTF assimp::assimp Qhull::qhull_r)
 ov9d_stage(symmetry DEPENDS core io mesh)
 ov9d_stage(scene DEPENDS core io)
+ov9d_stage(physics DEPENDS core io mesh PRIVATE_LIBS PkgConfig::BULLET)
 ov9d_stage(render DEPENDS core io mesh PUBLIC_LIBS embree PRIVATE_LIBS TBB::tbb)
-ov9d_stage(generate DEPENDS core io mesh symmetry scene render PRIVATE_LIBS TBB::tbb)
+ov9d_stage(generate DEPENDS core io mesh symmetry scene physics render PRIVATE_LIBS TBB::tbb)
 ov9d_stage(check DEPENDS core io mesh PRIVATE_LIBS TBB::tbb)
 ov9d_stage(estimate DEPENDS core io PRIVATE_LIBS TBB::tbb)
 ov9d_stage(eval DEPENDS core io PRIVATE_LIBS TBB::tbb)
@@ -100,7 +103,8 @@ if(OV9D_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB OV9D_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/*.cpp)
   add_executable(ov9d_tests ${OV9D_TEST_SOURCES})
-  target_link_libraries(ov9d_tests PRIVATE ov9d_lib GTest::gtest GTest::gtest_main)
+  # qhull for the physics tests' own inside test, independent of the Bullet under test.
+  target_link_libraries(ov9d_tests PRIVATE ov9d_lib GTest::gtest GTest::gtest_main Qhull::qhull_r)
   target_include_directories(ov9d_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(ov9d_tests PRIVATE
     OV9D_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
