@@ -11,7 +11,7 @@ add_library(ov9d_bench_common STATIC
 target_link_libraries(ov9d_bench_common PUBLIC ov9d_lib CLI11::CLI11)
 target_compile_definitions(ov9d_bench_common PUBLIC OV9D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(name bench_gt bench_rgb bench_memory bench_frame bench_nocs_fit bench_eval)
+foreach(name bench_gt bench_rgb bench_memory bench_frame bench_nocs_fit bench_eval bench_physics)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ov9d_bench_common)
 endforeach()
