@@ -9,7 +9,8 @@ namespace {
 
 // Bullet works in metres: its tolerances (contact breaking threshold, sleeping thresholds,
 // penetration slop) are tuned for metre-sized scenes, so millimetres are converted here, at
-// the boundary, and nowhere else.
+// the boundary, and nowhere else. Debian's Bullet (pkg-config's bullet) is single precision:
+// poses come back rounded to floats, a few hundredths of a micrometre across the room.
 constexpr double kMetresPerMm = 1e-3;
 constexpr double kGravity_m_s2 = 9.81;
 // Wall thickness: only thick enough that a body pushed against a wall cannot tunnel through.

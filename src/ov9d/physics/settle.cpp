@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ov9d/core/error.h"
 #include "ov9d/physics/body_checks.h"
 #include "ov9d/physics/physics_world.h"
 
