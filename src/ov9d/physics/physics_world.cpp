@@ -10,7 +10,7 @@ namespace {
 // Bullet works in metres: its tolerances (contact breaking threshold, sleeping thresholds,
 // penetration slop) are tuned for metre-sized scenes, so millimetres are converted here, at
 // the boundary, and nowhere else. Debian's Bullet (pkg-config's bullet) is single precision:
-// poses come back rounded to floats, a few hundredths of a micrometre across the room.
+// poses come back rounded to floats, under a micrometre anywhere in a 2 m room.
 constexpr double kMetresPerMm = 1e-3;
 constexpr double kGravity_m_s2 = 9.81;
 // Wall thickness: only thick enough that a body pushed against a wall cannot tunnel through.
