@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "file_tree.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
@@ -99,39 +100,6 @@ std::vector<std::string> single_args(const std::string& recipe, const std::strin
                                      "--recipe", recipe,   "--out",     out};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
-}
-
-// Every regular file below `root` (hidden ones too), relative path → bytes.
-using Tree = std::map<std::string, std::string>;
-
-Tree read_tree(const fs::path& root) {
-    Tree tree;
-    std::error_code ec;
-    if (!fs::is_directory(root, ec)) return tree;
-    for (const auto& e : fs::recursive_directory_iterator(root))
-        if (e.is_regular_file()) tree[fs::relative(e.path(), root).generic_string()] = slurp(e);
-    return tree;
-}
-
-// "" when equal; else the first differences, one a line.
-std::string tree_differences(const Tree& want, const Tree& got) {
-    std::ostringstream s;
-    int n = 0;
-    const auto note = [&](const std::string& line) {
-        if (n++ < 20) s << line << "\n";
-    };
-    for (const auto& [path, bytes] : want) {
-        const auto it = got.find(path);
-        if (it == got.end())
-            note("missing " + path);
-        else if (it->second != bytes)
-            note("differs " + path + " (" + std::to_string(bytes.size()) + " bytes, now " +
-                 std::to_string(it->second.size()) + ")");
-    }
-    for (const auto& [path, bytes] : got)
-        if (!want.count(path)) note("extra " + path);
-    if (n > 20) s << "… " << n - 20 << " more\n";
-    return s.str();
 }
 
 // Files named like the writer's temporaries: a leading '.' and ".tmp." in the name.

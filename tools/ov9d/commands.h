@@ -19,6 +19,9 @@ void add_render_command(CLI::App& app, Action* action);
 // Registers `render single` under the render group (tools/ov9d/render_single.cpp).
 void add_render_single_command(CLI::App& render, Action* action);
 
+// Registers `render multi` under the render group (tools/ov9d/render_multi.cpp).
+void add_render_multi_command(CLI::App& render, Action* action);
+
 // Registers `ov9d check DATASET` (tools/ov9d/check.cpp).
 void add_check_command(CLI::App& app, Action* action);
 

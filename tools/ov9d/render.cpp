@@ -46,7 +46,8 @@ void add_render_command(CLI::App& app, Action* action) {
     CLI::App* render = app.add_subcommand(
         "render",
         "Render datasets (BOP layout with NOCS maps). Subcommands: single (many views of each "
-        "object of a set, OO3D-9D's single-object data), frame (one object, one view).");
+        "object of a set, OO3D-9D's single-object data), multi (objects settled in a room, "
+        "OO3D-9D's multi-object data), frame (one object, one view).");
     render->require_subcommand(1);
 
     auto opt = std::make_shared<FrameDatasetJob>();
@@ -102,6 +103,7 @@ void add_render_command(CLI::App& app, Action* action) {
     frame->add_flag("--force", opt->force, "write into a folder that is not a frame output");
     frame->callback([opt, action] { *action = [opt] { return render_frame_command(*opt); }; });
     add_render_single_command(*render, action);
+    add_render_multi_command(*render, action);
 }
 
 }  // namespace ov9d::cli

@@ -32,19 +32,20 @@ struct MultiDatasetJob {
 };
 
 struct MultiDatasetReport {
-    int scenes = 0;          // selected
-    int scene_folders = 0;   // BOP scene folders written
-    int frames_total = 0;    // captures of the selected scenes
+    int scenes = 0;         // selected
+    int scene_folders = 0;  // BOP scene folders written
+    int frames_total = 0;   // captures of the selected scenes
     int frames_rendered = 0;
     int frames_reused = 0;
     int frames_rescaled = 0;  // with a depth_scale above the recipe's
     std::int64_t dropped_samples = 0;
-    int physics_retries = 0;       // scenes simulated again (exploded) …
-    int objects_left_room = 0;     // … and objects that left the room (not annotated)
-    int objects_reused = 0;        // slots filled with replacement (the set was too small)
+    int physics_retries = 0;    // scenes simulated again (exploded) …
+    int objects_left_room = 0;  // … and objects that left the room (not annotated)
+    int objects_reused = 0;     // slots filled with replacement (the set was too small)
     std::vector<std::pair<std::string, std::string>> broken;  // name, error: skipped
-    StageSeconds seconds;          // load, gt (camera checks included), rgb, write
-    double physics_s = 0;          // placement and settling, summed over scenes
+    StageSeconds seconds;      // load, gt (camera checks included), rgb, write
+    int scenes_simulated = 0;  // scenes with frames to render (physics ran for them)
+    double physics_s = 0;      // placement and settling, summed over those scenes
     double wall_s = 0;
     std::string contact_sheet;
 };

@@ -8,6 +8,14 @@
 
 namespace ov9d {
 
+Json objects_entry(const ObjectEntry& entry, const Model& model) {
+    return {{"name", entry.name},
+            {"category", entry.category},
+            {"mesh", entry.mesh},
+            {"scale_to_mm", model.unit.mm_per_unit},  // the file's own unit, or the one given
+            {"symmetry_class", symmetry_class_name(model.info.symmetry_class())}};
+}
+
 ObjectLibrary::ObjectLibrary(const EmbreeDevice& device, ObjectSet set, std::string annotations,
                              bool strict)
     : device_(device),
@@ -18,7 +26,8 @@ ObjectLibrary::ObjectLibrary(const EmbreeDevice& device, ObjectSet set, std::str
       tried_(set_.objects.size(), false) {}
 
 const LoadedObject* ObjectLibrary::get(int index) {
-    if (index < 0 || index >= size()) throw Error(set_.source, "no object " + std::to_string(index));
+    if (index < 0 || index >= size())
+        throw Error(set_.source, "no object " + std::to_string(index));
     if (tried_[size_t(index)]) return loaded_[size_t(index)].get();
     tried_[size_t(index)] = true;
     const ObjectEntry& entry = set_.objects[size_t(index)];

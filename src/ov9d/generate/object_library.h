@@ -8,12 +8,17 @@
 #include <utility>
 #include <vector>
 
+#include "ov9d/io/bop_json.h"
 #include "ov9d/mesh/model.h"
 #include "ov9d/mesh/object_set.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/shape_bvh.h"
 
 namespace ov9d {
+
+// objects.json's entry of a set's object: name, category, mesh (as the set gives it), the scale
+// it was read at and its symmetry class.
+Json objects_entry(const ObjectEntry& entry, const Model& model);
 
 struct LoadedObject {
     Model model;  // info.obj_id = its index in the set + 1, name, category, symmetries
@@ -29,6 +34,7 @@ class ObjectLibrary {
     ObjectLibrary& operator=(const ObjectLibrary&) = delete;
 
     const ObjectSet& set() const { return set_; }
+    const ObjectEntry& entry(int index) const { return set_.objects.at(size_t(index)); }
     int size() const { return int(set_.objects.size()); }
     // Object `index`, loaded now if it was not; nullptr when its mesh is broken (warned once).
     const LoadedObject* get(int index);

@@ -76,8 +76,8 @@ SceneSettling settle_scene(const MultiRecipe& recipe, std::uint64_t seed, int sc
             if (!skipped) out.left_room.push_back(object->model.info.name);
             continue;
         }
-        out.objects.push_back({object, scene_materials(object->model.mesh,
-                                                       draw.materials[size_t(slot)]),
+        out.objects.push_back({object,
+                               scene_materials(object->model.mesh, draw.materials[size_t(slot)]),
                                settled.world_from_model[b], slot < targets});
     }
     return out;

@@ -13,10 +13,10 @@
 namespace ov9d {
 
 struct SceneSettling {
-    std::vector<PlacedObject> objects;    // those that stayed in the room, in slot order
-    std::vector<std::string> left_room;   // names of those that did not (not annotated)
-    std::vector<std::string> skipped;     // no collision shape (left out of the scene)
-    bool exploded = false;                // physics blew up: draw the scene again
+    std::vector<PlacedObject> objects;   // those that stayed in the room, in slot order
+    std::vector<std::string> left_room;  // names of those that did not (not annotated)
+    std::vector<std::string> skipped;    // no collision shape (left out of the scene)
+    bool exploded = false;               // physics blew up: draw the scene again
     bool at_rest = false;
     double simulated_s = 0;
 };

@@ -42,8 +42,8 @@ SettledScene::SettledScene(const EmbreeDevice& device, const MultiRecipe& recipe
 FrameSetup SettledScene::frame_setup(const RigidTransform& cam_from_world) const {
     FrameSetup setup;
     for (const PlacedObject& o : objects_)
-        setup.instances.push_back({o.object->shape.get(), cam_from_world * o.world_from_model,
-                                   !o.target, &o.materials});
+        setup.instances.push_back(
+            {o.object->shape.get(), cam_from_world * o.world_from_model, !o.target, &o.materials});
     setup.instances.push_back({&*room_shape_, cam_from_world, true});
     setup.instances.push_back({&*ceiling_shape_, cam_from_world, true});
     setup.point_lights.push_back(

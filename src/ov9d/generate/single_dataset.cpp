@@ -14,6 +14,7 @@
 #include "ov9d/core/progress.h"
 #include "ov9d/core/stopwatch.h"
 #include "ov9d/generate/dataset_session.h"
+#include "ov9d/generate/object_library.h"
 #include "ov9d/generate/single_frame.h"
 #include "ov9d/mesh/load_mesh.h"
 #include "ov9d/mesh/object_set.h"
@@ -113,14 +114,6 @@ Model load_object(const ObjectPlan& plan, const SingleDatasetJob& job) {
     if (const auto annotation = find_symmetry_annotation(job.annotations, entry.name))
         apply_symmetry_annotation(*annotation, &model.info);
     return model;
-}
-
-Json objects_entry(const ObjectEntry& entry, const Model& model) {
-    return {{"name", entry.name},
-            {"category", entry.category},
-            {"mesh", entry.mesh},
-            {"scale_to_mm", model.unit.mm_per_unit},  // the file's own unit, or the one given
-            {"symmetry_class", symmetry_class_name(model.info.symmetry_class())}};
 }
 
 struct StageClock {

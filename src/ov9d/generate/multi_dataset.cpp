@@ -1,0 +1,289 @@
+#include "ov9d/generate/multi_dataset.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
+#include "ov9d/core/progress.h"
+#include "ov9d/core/rng.h"
+#include "ov9d/core/stopwatch.h"
+#include "ov9d/generate/asset_folders.h"
+#include "ov9d/generate/dataset_session.h"
+#include "ov9d/generate/object_library.h"
+#include "ov9d/generate/room.h"
+#include "ov9d/generate/scene_physics.h"
+#include "ov9d/generate/settled_scene.h"
+#include "ov9d/render/gt_passes.h"
+
+namespace ov9d {
+
+namespace {
+
+// What makes the frames' bytes: the recipe without its scene count (more scenes extend a run).
+Json run_identity(const MultiRecipe& recipe) {
+    Json recipe_json = to_json(recipe);
+    recipe_json.erase("scenes");
+    return Json{{"command", "render multi"}, {"recipe", recipe_json}};
+}
+
+std::string folder_name(int folder) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d", folder);
+    return name;
+}
+
+FrameId capture_frame(const MultiRecipe& recipe, int scene, int capture) {
+    const ImageSlot slot = image_slot(recipe, scene, capture);
+    return {recipe.split, folder_name(slot.folder), slot.im_id};
+}
+
+// What the captures of a run share, and what they count.
+struct MultiRun {
+    const MultiDatasetJob& job;
+    DatasetSession& session;
+    EmbreeDevice device;
+    std::vector<std::string> room_images;
+    std::vector<std::string> folders;  // every scene folder of the run: what a changed object's
+                                       // forced registration makes render again
+    std::set<int> registered;          // set indices whose model and record are written
+    std::mutex mutex;
+    MultiDatasetReport report;
+    std::optional<Progress> progress;
+
+    void add(double StageSeconds::*stage, double s) {
+        std::lock_guard<std::mutex> lock(mutex);
+        report.seconds.*stage += s;
+    }
+};
+
+// The nearest surface along any pixel's ray (mm): the recipe keeps cameras off the objects.
+double nearest_surface_mm(const GtImages& gt, const Camera& camera) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int v = 0; v < gt.height; ++v)
+        for (int u = 0; u < gt.width; ++u) {
+            const float z = gt.depth_mm[gt.pixel(u, v)];
+            if (z > 0)
+                nearest = std::min(nearest, back_project_pixel_centre(camera.K, u, v, z).norm());
+        }
+    return nearest;
+}
+
+// Capture `capture`'s camera: attempts 0, 1, … until one passes the recipe's rules, judged on
+// the ground truth it sees. Throws naming the scene and the rules when none does.
+Camera accepted_camera(MultiRun* run, const SettledScene& scene, std::uint64_t seed,
+                       int scene_index, int capture) {
+    const MultiRecipe& recipe = run->job.recipe;
+    const CapturesRecipe& rules = recipe.captures;
+    for (int attempt = 0; attempt < rules.max_attempts; ++attempt) {
+        const CaptureDraw draw = sample_capture(recipe, seed, scene_index, capture, attempt,
+                                                scene.points_of_interest_world());
+        Camera camera = recipe.camera;
+        camera.cam_from_world = draw.cam_from_world;
+        const FrameSetup setup = scene.frame_setup(draw.cam_from_world);
+        const FrameScene frame_scene(run->device, setup.instances, setup.rect_lights);
+        const GtImages gt = render_gt(frame_scene, camera);
+        std::vector<double> visible;
+        for (const ObjectGt& object : gt.objects) visible.push_back(object.visib_fract);
+        if (capture_accepted(rules, nearest_surface_mm(gt, camera), visible)) return camera;
+    }
+    throw Error(recipe.source,
+                "scene " + std::to_string(scene_index) + ", capture " + std::to_string(capture) +
+                    ": no camera in " + std::to_string(rules.max_attempts) +
+                    " attempts had nothing nearer than " +
+                    std::to_string(int(rules.min_obstacle_distance_mm)) + " mm and " +
+                    std::to_string(rules.min_visible_objects) + " object(s) at least " +
+                    std::to_string(rules.min_visible_fraction) + " visible");
+}
+
+RenderSettings render_settings(const MultiRecipe& recipe, int scene_index, int capture) {
+    RenderSettings settings;
+    settings.spp = recipe.spp;
+    settings.max_depth = recipe.max_depth;
+    settings.clamp_indirect = float(recipe.clamp_indirect);
+    settings.seed = recipe.seed;
+    settings.frame_key = hash_keys({std::uint64_t(scene_index), std::uint64_t(capture)});
+    settings.lights_visible_to_camera = true;
+    return settings;
+}
+
+void render_capture(MultiRun* run, const SettledScene& scene, std::uint64_t seed, int scene_index,
+                    int capture) {
+    const MultiRecipe& recipe = run->job.recipe;
+    auto start = SteadyClock::now();
+    const Camera camera = accepted_camera(run, scene, seed, scene_index, capture);
+    const double check_s = seconds_since(start);
+    const FrameImages images = render_frame(run->device, scene.frame_setup(camera.cam_from_world),
+                                            camera, render_settings(recipe, scene_index, capture));
+    run->add(&StageSeconds::gt, check_s + images.timings.scene_s + images.timings.gt_s);
+    run->add(&StageSeconds::rgb, images.timings.rgb_s);
+    start = SteadyClock::now();
+    const double depth_scale =
+        run->session.write_frame(capture_frame(recipe, scene_index, capture), images, camera,
+                                 recipe.depth_scale, scene.annotated(camera.cam_from_world));
+    run->add(&StageSeconds::write, seconds_since(start));
+    std::lock_guard<std::mutex> lock(run->mutex);
+    run->report.frames_rendered++;
+    run->report.frames_rescaled += depth_scale != recipe.depth_scale;
+    run->report.dropped_samples += images.dropped_samples;
+    run->progress->advance();
+}
+
+// The scene's draw with its objects settled; drawn again with the next seed (a bounded number
+// of times) when physics explodes or no target stays in the room.
+struct DrawnScene {
+    MultiScene draw;
+    SceneSettling settling;
+    std::uint64_t seed = 0;
+};
+
+DrawnScene settle_drawn_scene(MultiRun* run, ObjectLibrary& targets, ObjectLibrary* distractors,
+                              int scene_index) {
+    const MultiRecipe& recipe = run->job.recipe;
+    for (int retry = 0; retry <= run->job.physics_retries; ++retry) {
+        DrawnScene scene;
+        scene.seed = recipe.seed + std::uint64_t(retry);
+        scene.draw =
+            sample_multi_scene(recipe, targets.size(), distractors ? distractors->size() : 0,
+                               scene.seed, scene_index, int(run->room_images.size()));
+        std::vector<const LoadedObject*> slots;
+        for (int index : scene.draw.objects) slots.push_back(targets.get(index));
+        for (int index : scene.draw.distractors) slots.push_back(distractors->get(index));
+        scene.settling = settle_scene(recipe, scene.seed, scene_index, scene.draw, slots);
+        const bool any_target =
+            std::any_of(scene.settling.objects.begin(), scene.settling.objects.end(),
+                        [](const PlacedObject& o) { return o.target; });
+        if (!scene.settling.exploded && any_target) return scene;
+        warn(run->job.out,
+             "scene " + std::to_string(scene_index) + ": " +
+                 (scene.settling.exploded ? "physics exploded" : "no object stayed in the room") +
+                 " with seed " + std::to_string(scene.seed) + "; drawn again");
+        std::lock_guard<std::mutex> lock(run->mutex);
+        run->report.physics_retries++;
+    }
+    throw Error(run->job.out, "scene " + std::to_string(scene_index) + ": physics failed " +
+                                  std::to_string(run->job.physics_retries + 1) +
+                                  " times (exploded or emptied the room)");
+}
+
+// One scene: its captures reused when all are done, else drawn, settled and rendered.
+void render_scene(MultiRun* run, ObjectLibrary& targets, ObjectLibrary* distractors,
+                  int scene_index) {
+    const MultiRecipe& recipe = run->job.recipe;
+    std::vector<int> pending;
+    for (int c = 0; c < recipe.captures.count; ++c)
+        if (!run->session.frame_done(capture_frame(recipe, scene_index, c))) pending.push_back(c);
+    run->report.frames_total += recipe.captures.count;
+    run->report.frames_reused += recipe.captures.count - int(pending.size());
+    if (pending.empty()) return;
+
+    auto start = SteadyClock::now();
+    const double load_before = targets.load_s() + (distractors ? distractors->load_s() : 0);
+    const DrawnScene drawn = settle_drawn_scene(run, targets, distractors, scene_index);
+    const double load_s =
+        targets.load_s() + (distractors ? distractors->load_s() : 0) - load_before;
+    run->report.physics_s += seconds_since(start) - load_s;
+    run->report.scenes_simulated++;
+    run->add(&StageSeconds::load, load_s);
+    run->report.objects_left_room += int(drawn.settling.left_room.size());
+    if (drawn.draw.objects_with_replacement) run->report.objects_reused++;
+    for (int index : drawn.draw.objects)
+        if (const LoadedObject* object = targets.get(index);
+            object && run->registered.insert(index).second)
+            run->session.register_object(object->model,
+                                         objects_entry(targets.entry(index), object->model),
+                                         recipe.split, run->folders);
+    const SettledScene scene(run->device, recipe, drawn.draw, drawn.settling.objects,
+                             room_texture(drawn.draw.room_texture, run->room_images));
+    tbb::parallel_for(size_t(0), pending.size(), [&](size_t i) {
+        render_capture(run, scene, drawn.seed, scene_index, pending[i]);
+    });
+}
+
+std::vector<std::string> class_list_of(const ObjectSet& set) {
+    std::set<std::string> categories;
+    for (const ObjectEntry& o : set.objects) categories.insert(o.category);
+    return {categories.begin(), categories.end()};
+}
+
+}  // namespace
+
+MultiDatasetReport render_multi_dataset(const MultiDatasetJob& job) {
+    const auto start_all = SteadyClock::now();
+    const MultiRecipe& recipe = job.recipe;
+    const int scene_end = job.scene_end < 0 ? recipe.scenes : job.scene_end;
+    if (job.scene_begin < 0 || scene_end <= job.scene_begin || scene_end > recipe.scenes)
+        throw Error("--only-scenes", std::to_string(job.scene_begin) + ":" +
+                                         std::to_string(scene_end) + " is not within the " +
+                                         std::to_string(recipe.scenes) + " scenes");
+    ObjectSet target_set = open_object_set(job.objects);
+    const std::string distractor_source =
+        job.distractors.empty() ? recipe.distractors.objects : job.distractors;
+    DatasetLayout layout;
+    layout.root = job.out;
+    layout.rgb_ext = rgb_extension(parse_rgb_format(recipe.rgb));
+    DatasetSession session(layout, run_identity(recipe), job.force);
+    std::optional<tbb::global_control> threads;
+    if (job.threads > 0)
+        threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(job.threads));
+
+    MultiRun run{job, session, EmbreeDevice(), {}, {}, {}, {}, {}, {}};
+    for (int s = job.scene_begin; s < scene_end; ++s) {
+        const std::string folder = capture_frame(recipe, s, 0).scene;
+        if (run.folders.empty() || run.folders.back() != folder) run.folders.push_back(folder);
+    }
+    if (!recipe.room.textures_folder.empty())
+        run.room_images = list_image_files(recipe.room.textures_folder, "room textures");
+    const std::vector<std::string> class_list = class_list_of(target_set);
+    ObjectLibrary targets(run.device, std::move(target_set), job.annotations, job.strict);
+    std::optional<ObjectLibrary> distractors;
+    if (!distractor_source.empty())
+        distractors.emplace(run.device, open_object_set(distractor_source), "", job.strict);
+    size_t pending = 0;
+    for (int s = job.scene_begin; s < scene_end; ++s)
+        for (int c = 0; c < recipe.captures.count; ++c)
+            pending += !session.frame_done(capture_frame(recipe, s, c));
+    run.progress.emplace("render multi", pending, "frames");
+
+    std::set<std::string> folders;
+    for (int s = job.scene_begin; s < scene_end; ++s) {
+        render_scene(&run, targets, distractors ? &*distractors : nullptr, s);
+        const std::string folder = capture_frame(recipe, s, 0).scene;
+        // A folder's scene files once its last scene of the run is done, not after every scene.
+        if (s + 1 == scene_end || capture_frame(recipe, s + 1, 0).scene != folder)
+            session.write_scene(recipe.split, folder);
+        folders.insert(folder);
+    }
+    run.progress->finish();
+    session.write_root_files(camera_json_of(recipe.camera, recipe.depth_scale), class_list);
+
+    MultiDatasetReport& report = run.report;
+    report.scenes = scene_end - job.scene_begin;
+    report.scene_folders = int(folders.size());
+    report.broken = targets.broken();
+    if (distractors)
+        for (const auto& b : distractors->broken()) report.broken.push_back(b);
+    if (job.contact_sheet_scenes > 0) {
+        std::vector<ContactSheetSource> rows;
+        for (int s = job.scene_begin; s < scene_end && int(rows.size()) < job.contact_sheet_scenes;
+             ++s) {
+            ContactSheetSource row{"scene " + std::to_string(s), {}};
+            for (int c = 0; c < recipe.captures.count; ++c)
+                row.frames.push_back(capture_frame(recipe, s, c));
+            rows.push_back(std::move(row));
+        }
+        report.contact_sheet = session.write_contact_sheet(rows, recipe.captures.count);
+    }
+    report.wall_s = seconds_since(start_all);
+    return report;
+}
+
+}  // namespace ov9d

@@ -1,0 +1,173 @@
+// `ov9d render multi` end to end on the example objects: objects settled in the room and seen by
+// cameras; the same bytes whatever --jobs, one scene alone as in the full run, a dataset that
+// `ov9d check` accepts and whose oracle poses are exact, annotated objects inside the room, and
+// refusals with one `error:` line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "file_tree.h"
+#include "ov9d/core/transform.h"
+#include "ov9d/io/bop_json.h"
+#include "ov9d/io/bop_scene.h"
+#include "ov9d/io/predictions.h"
+#include "process_kill.h"
+#include "run_cli.h"
+
+namespace ov9d::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kObjects = std::string(OV9D_SOURCE_DIR) + "/examples/objects";
+const std::string kAnnotations = std::string(OV9D_SOURCE_DIR) + "/annotations";
+// Two scenes of three captures each, three images a folder: one folder per scene.
+const char* const kTinyRecipe =
+    R"({"scenes": 2, "captures": {"count": 3}, "images_per_folder": 3,
+        "camera": {"width": 96, "height": 72}, "spp": 2, "rgb": "png", "seed": 4})";
+
+std::vector<std::string> multi_args(const std::string& recipe, const std::string& out,
+                                    const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"render", "multi", "--objects", kObjects,        "--recipe",
+                                     recipe,   "--out", out,         "--annotations", kAnnotations};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+}
+
+class RenderMulti : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new std::string(make_temp_dir("render_multi"));
+        write_text(*dir_ + "/tiny.json", kTinyRecipe);
+        one_ = new CliResult(run_ov9d_argv(multi_args(recipe(), *dir_ + "/one", {"--jobs", "1"})));
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(*dir_);
+        delete dir_;
+        delete one_;
+    }
+    void SetUp() override { ASSERT_EQ(one_->exit_code, 0) << one_->err; }
+    static std::string recipe() { return *dir_ + "/tiny.json"; }
+    static std::string one() { return *dir_ + "/one"; }
+
+    static std::string* dir_;
+    static CliResult* one_;
+};
+std::string* RenderMulti::dir_ = nullptr;
+CliResult* RenderMulti::one_ = nullptr;
+
+TEST_F(RenderMulti, SameBytesWhateverTheThreadCount) {
+    EXPECT_NE(one_->out.find("2 scenes, 6 frames (6 rendered, 0 already done) in 2 scene folders"),
+              std::string::npos)
+        << one_->out;
+    const std::string two = *dir_ + "/two";
+    const CliResult r = run_ov9d_argv(multi_args(recipe(), two, {"--jobs", "2"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Tree a = read_tree(one()), b = read_tree(two);
+    EXPECT_EQ(tree_differences(a, b), "");
+    EXPECT_TRUE(a.count("train/000000/scene_gt.json"));
+    EXPECT_TRUE(a.count("train/000001/rgb/000002.png"));
+    // Run again: everything is done already, nothing changes.
+    const CliResult again = run_ov9d_argv(multi_args(recipe(), two));
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_NE(again.out.find("(0 rendered, 6 already done)"), std::string::npos) << again.out;
+    EXPECT_EQ(tree_differences(a, read_tree(two)), "");
+}
+
+TEST_F(RenderMulti, OneSceneAloneIsThatSceneOfTheFullRun) {
+    const std::string alone = *dir_ + "/alone";
+    const CliResult r = run_ov9d_argv(multi_args(recipe(), alone, {"--only-scenes", "1:2"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Tree full = read_tree(one()), part = read_tree(alone);
+    int compared = 0;
+    for (const auto& [path, bytes] : part) {
+        if (path.rfind("train/000001/", 0) != 0) continue;
+        ASSERT_TRUE(full.count(path)) << path;
+        EXPECT_TRUE(full.at(path) == bytes) << path;
+        ++compared;
+    }
+    EXPECT_GE(compared, 3 * 3 + 4);  // 3 images × (rgb, depth, nocs) and the scene files
+    EXPECT_FALSE(part.count("train/000000/scene_gt.json"));
+}
+
+TEST_F(RenderMulti, CheckAcceptsItAndTheOraclePosesAreExact) {
+    const CliResult check = run_ov9d_argv({"check", one()});
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+    EXPECT_NE(check.out.find(" 0 errors"), std::string::npos) << check.out;
+
+    const std::string pred = *dir_ + "/oracle.json";
+    const CliResult est = run_ov9d_argv(
+        {"estimate", "--dataset", one(), "--method", "nocs", "--nocs", "gt", "--out", pred});
+    ASSERT_EQ(est.exit_code, 0) << est.err;
+    const PredictionsFile predictions = read_predictions_json(pred);
+    int posed = 0;
+    for (const Prediction& p : predictions.predictions) {
+        const std::string scene = one() + "/train/" + p.scene;
+        const SceneGtInstance gt = read_scene_gt(scene + "/scene_gt.json").at(p.im_id)[p.gt_index];
+        const SceneGtInfo info =
+            read_scene_gt_info(scene + "/scene_gt_info.json").at(p.im_id)[p.gt_index];
+        if (info.visib_fract <= 0.1) continue;
+        SCOPED_TRACE(p.scene + " im " + std::to_string(p.im_id) + " gt " +
+                     std::to_string(p.gt_index));
+        ASSERT_TRUE(p.fit.ok()) << p.fit.detail;
+        const Mat3 dR = gt.cam_from_model.R.transpose() * p.fit.pose.R;
+        const double angle_deg =
+            std::acos(std::clamp((dR.trace() - 1) / 2, -1.0, 1.0)) * 180 / M_PI;
+        EXPECT_LT(angle_deg, 0.1);
+        EXPECT_LT((gt.cam_from_model.t - p.fit.pose.t).norm(), 1.0);  // mm
+        ++posed;
+    }
+    EXPECT_GT(posed, 6);
+}
+
+TEST_F(RenderMulti, AnnotatedObjectsLieInTheRoomAndRestOnSomething) {
+    // World = cam_from_world⁻¹ · cam_from_model: every annotated object's centre is inside the
+    // 4 m room, above the floor and below 1 m (nothing floats high after physics).
+    const std::string scene = one() + "/train/000000";
+    const SceneCameras cameras = read_scene_camera(scene + "/scene_camera.json");
+    const SceneGt gt = read_scene_gt(scene + "/scene_gt.json");
+    ASSERT_EQ(gt.size(), 3u);
+    for (const auto& [im, instances] : gt) {
+        ASSERT_TRUE(cameras.at(im).cam_from_world.has_value());
+        const RigidTransform world_from_cam = cameras.at(im).cam_from_world->inverse();
+        EXPECT_GE(instances.size(), 3u);  // 5–20 drawn; a few may leave the room
+        for (const SceneGtInstance& g : instances) {
+            const Vec3 centre_world = (world_from_cam * g.cam_from_model).t;
+            EXPECT_LT(std::abs(centre_world.x()), 2000);
+            EXPECT_LT(std::abs(centre_world.y()), 2000);
+            EXPECT_GT(centre_world.z(), 0);
+            EXPECT_LT(centre_world.z(), 1000);
+        }
+    }
+}
+
+TEST_F(RenderMulti, BadInputIsOneErrorLine) {
+    const CliResult range =
+        run_ov9d_argv(multi_args(recipe(), *dir_ + "/bad", {"--only-scenes", "2:1"}));
+    EXPECT_EQ(range.exit_code, 1);
+    EXPECT_EQ(range.err.rfind("error: --only-scenes: '2:1' is empty", 0), 0u) << range.err;
+    const CliResult past =
+        run_ov9d_argv(multi_args(recipe(), *dir_ + "/bad", {"--only-scenes", "1:9"}));
+    EXPECT_EQ(past.exit_code, 1);
+    EXPECT_NE(past.err.find("is not within the 2 scenes"), std::string::npos) << past.err;
+    write_text(*dir_ + "/typo.json", R"({"scenes": 1, "captures": {"cont": 2}})");
+    const CliResult typo = run_ov9d_argv(multi_args(*dir_ + "/typo.json", *dir_ + "/bad"));
+    EXPECT_EQ(typo.exit_code, 1);
+    EXPECT_NE(typo.err.find("unknown key 'captures.cont' (did you mean 'captures.count'?)"),
+              std::string::npos)
+        << typo.err;
+    EXPECT_FALSE(fs::exists(*dir_ + "/bad"));
+    // A folder made by another recipe is refused, naming what differs.
+    write_text(*dir_ + "/other.json",
+               R"({"scenes": 2, "captures": {"count": 3}, "images_per_folder": 3,
+                   "camera": {"width": 96, "height": 72}, "spp": 4, "rgb": "png", "seed": 4})");
+    const CliResult other = run_ov9d_argv(multi_args(*dir_ + "/other.json", one()));
+    EXPECT_EQ(other.exit_code, 1);
+    EXPECT_NE(other.err.find("a recipe that differs in: spp"), std::string::npos) << other.err;
+}
+
+}  // namespace
+}  // namespace ov9d::test

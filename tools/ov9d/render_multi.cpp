@@ -1,0 +1,146 @@
+// `ov9d render multi`: the multi-object half of OO3D-9D — objects dropped into a room, settled
+// by physics, captured by cameras aimed at them; resumable and deterministic.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "ov9d/core/error.h"
+#include "ov9d/core/progress.h"
+#include "ov9d/generate/multi_dataset.h"
+
+namespace ov9d::cli {
+namespace {
+
+struct MultiOptions {
+    std::string objects, recipe, out, annotations, distractors, only_scenes;
+    int scenes = 0;  // 0: the recipe's
+    std::uint64_t seed = 0;
+    bool seed_given = false;
+    int jobs = 0;
+    bool strict = false, force = false;
+};
+
+// "3:5" → [3, 5); "3:" → [3, recipe scenes).
+void parse_scene_range(const std::string& text, int* begin, int* end) {
+    const auto colon = text.find(':');
+    const auto number = [&](const std::string& s, int fallback) {
+        if (s.empty()) return fallback;
+        size_t used = 0;
+        int v = -1;
+        try {
+            v = std::stoi(s, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != s.size() || v < 0)
+            throw Error("--only-scenes", "'" + text + "' is not A:B with whole numbers A < B");
+        return v;
+    };
+    if (colon == std::string::npos)
+        throw Error("--only-scenes", "'" + text + "' is not A:B (e.g. 3:4 for scene 3 alone)");
+    *begin = number(text.substr(0, colon), 0);
+    *end = number(text.substr(colon + 1), -1);
+    if (*end >= 0 && *end <= *begin)
+        throw Error("--only-scenes", "'" + text + "' is empty: A must be below B");
+}
+
+void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
+    std::printf(
+        "render multi: %d scenes, %d frames (%d rendered, %d already done) in %d scene "
+        "folders -> %s in %s\n",
+        r.scenes, r.frames_total, r.frames_rendered, r.frames_reused, r.scene_folders,
+        opt.out.c_str(), format_duration(r.wall_s).c_str());
+    const StageSeconds& s = r.seconds;
+    if (r.frames_rendered > 0)
+        std::printf(
+            "  %.2f frames/s; physics %.2f s per scene; time: load %.1f s, physics %.1f "
+            "s, gt %.1f s, rgb %.1f s, write %.1f s\n",
+            r.frames_rendered / r.wall_s, r.physics_s / std::max(1, r.scenes_simulated), s.load,
+            r.physics_s, s.gt, s.rgb, s.write);
+    if (r.physics_retries > 0)
+        std::printf("  %d scenes drawn again after their physics failed\n", r.physics_retries);
+    if (r.objects_left_room > 0)
+        std::printf("  %d objects left the room and are not annotated\n", r.objects_left_room);
+    if (r.objects_reused > 0)
+        std::printf(
+            "  %d scenes drew objects with replacement (the set is smaller than the "
+            "count)\n",
+            r.objects_reused);
+    if (r.frames_rescaled > 0)
+        std::printf("  %d frames with a depth_scale above the recipe's\n", r.frames_rescaled);
+    if (r.dropped_samples > 0)
+        std::printf("  %lld radiance samples were NaN or infinite and count as black\n",
+                    static_cast<long long>(r.dropped_samples));
+    for (const auto& [name, error] : r.broken)
+        std::printf("  skipped %s: %s\n", name.c_str(), error.c_str());
+    if (!r.contact_sheet.empty()) std::printf("  contact sheet: %s\n", r.contact_sheet.c_str());
+}
+
+int render_multi_command(const MultiOptions& opt) {
+    MultiDatasetJob job;
+    job.objects = opt.objects;
+    job.recipe = read_multi_recipe(opt.recipe);
+    if (opt.scenes != 0) {
+        if (opt.scenes < 1) throw Error("--scenes", "must be at least 1");
+        job.recipe.scenes = opt.scenes;
+    }
+    if (opt.seed_given) job.recipe.seed = opt.seed;
+    job.out = opt.out;
+    job.annotations = opt.annotations;
+    job.distractors = opt.distractors;
+    if (!opt.only_scenes.empty())
+        parse_scene_range(opt.only_scenes, &job.scene_begin, &job.scene_end);
+    job.strict = opt.strict;
+    job.force = opt.force;
+    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
+    job.threads = opt.jobs;
+    print_report(render_multi_dataset(job), opt);
+    return 0;
+}
+
+}  // namespace
+
+void add_render_multi_command(CLI::App& render, Action* action) {
+    auto opt = std::make_shared<MultiOptions>();
+    CLI::App* multi = render.add_subcommand(
+        "multi",
+        "Render multi-object scenes (OO3D-9D's second half): objects of a set dropped into a "
+        "room, settled by physics, captured by cameras aimed at them.");
+    multi->footer(
+        "\nScenes go to <split>/<folder:06d>/ (BOP's train_pbr layout: images_per_folder "
+        "images per folder) with rgb, depth, nocs, mask, mask_visib and "
+        "scene_camera/gt/gt_info/meta.json; the root gets camera.json, class_list.json, "
+        "objects.json, models/ and contact_sheet.png. The recipe's keys: scenes/README.md.\n"
+        "Killed at any moment, the same command finishes the job without redoing finished "
+        "frames; the result is byte-identical to an uninterrupted run, whatever --jobs is.\n\n"
+        "Examples:\n"
+        "  ov9d render multi --objects examples/objects --recipe scenes/oo3d9d_multi.json "
+        "--annotations annotations --out /data/oo3d9d_multi\n"
+        "  ov9d render multi --objects examples/objects --recipe scenes/oo3d9d_multi.json "
+        "--out /tmp/multi --scenes 2 --jobs 2\n"
+        "  ov9d render multi --objects examples/objects --recipe scenes/oo3d9d_multi.json "
+        "--out /tmp/multi --only-scenes 1:2");
+    multi->add_option("--objects", opt->objects, "object set (annotated)")->required();
+    multi->add_option("--recipe", opt->recipe, "recipe JSON (scenes/oo3d9d_multi.json)")
+        ->required();
+    multi->add_option("--out", opt->out, "dataset folder (refused if another recipe made it)")
+        ->required();
+    multi->add_option("--annotations", opt->annotations,
+                      "folder of symmetry annotations <name>.json (default: none)");
+    multi->add_option("--distractors", opt->distractors,
+                      "a second object set, seen but never annotated (default: the recipe's)");
+    multi->add_option("--scenes", opt->scenes, "scenes (default: the recipe's)");
+    multi->add_option("--seed", opt->seed, "random seed (default: the recipe's)")
+        ->each([opt](const std::string&) { opt->seed_given = true; });
+    multi->add_option("--jobs", opt->jobs, "threads (default: all cores)");
+    multi->add_option("--only-scenes", opt->only_scenes,
+                      "render only scenes A:B (A included, B not)");
+    multi->add_flag("--strict", opt->strict, "stop at a broken mesh instead of skipping it");
+    multi->add_flag("--force", opt->force,
+                    "write into a folder another recipe (or not ov9d) made, rendering again");
+    multi->callback([opt, action] { *action = [opt] { return render_multi_command(*opt); }; });
+}
+
+}  // namespace ov9d::cli
