@@ -4,7 +4,8 @@
 # verified with `ov9d check`, posed again from its depth and masks by the estimators (the PCA
 # baseline, and NOCS → Umeyama + RANSAC on the dataset's own NOCS maps, clean and corrupted:
 # σ 0.01 noise, 30% outliers), scored by `ov9d eval`, and drawn by `ov9d vis`. Prints the
-# table; writes demo-out/ (dataset, predictions, reports, pictures).
+# table; then renders two multi-object scenes (objects settled by physics in a room) and checks
+# them. Writes demo-out/ (datasets, predictions, reports, pictures).
 set -euo pipefail
 ov9d=${1:-build/ov9d}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -41,6 +42,14 @@ done
 "$ov9d" vis --dataset "$dataset" --pred "$out/predictions_pca.json" --out "$out/vis_pca" \
     --max-images 4
 echo
+# Multi-object scenes: the example objects (5-20 a scene, repeated) dropped into a textured
+# room, settled by physics, seen by 3 cameras each (BlenderProc's BOP recipe, smaller images).
+"$ov9d" render multi --objects "$root/examples/objects" \
+    --recipe "$root/examples/oo3d9d_multi_demo.json" --annotations "$root/annotations" \
+    --out "$out/oo3d9d_multi" --force
+echo
+"$ov9d" check "$out/oo3d9d_multi"
+echo
 # The table: OV9D's metrics (mean over categories, %) for each estimator.
 echo "| estimator | IoU25 | IoU50 | IoU75 | 5°2cm | 5°5cm | 10°5cm | 10°10cm | Rel 5°5cm | Rel 10°5cm | Rel 10°10cm |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
@@ -49,4 +58,5 @@ for method in pca oracle noisy; do
 done
 echo
 echo "reports: $out/report_{pca,oracle,noisy}/ (report.md, report.json, curves.png, instances.csv)"
-echo "pictures: $dataset/contact_sheet.png, $out/vis_pca/ (boxes: truth green, PCA blue)"
+echo "pictures: $dataset/contact_sheet.png, $out/vis_pca/ (boxes: truth green, PCA blue),"
+echo "          $out/oo3d9d_multi/contact_sheet.png (multi-object scenes)"
