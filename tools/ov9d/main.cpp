@@ -20,6 +20,8 @@ const char* kDescription =
     "  ov9d render frame --object tests/data/meshes/fuze.obj --unit m --out /tmp/fuze --spp 16\n"
     "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json\n"
     "      --annotations annotations --views 10 --out /tmp/oo3d9d_single\n"
+    "  ov9d render multi --objects examples/objects --recipe scenes/oo3d9d_multi.json\n"
+    "      --annotations annotations --scenes 2 --out /tmp/oo3d9d_multi\n"
     "  ov9d check /tmp/oo3d9d_single               verify a BOP dataset, ours or not\n"
     "  ov9d estimate --dataset /tmp/oo3d9d_single --method nocs --nocs gt --out pred.json\n"
     "  ov9d eval --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/report\n"
