@@ -1,19 +1,25 @@
 // `ov9d render multi` end to end on the example objects: objects settled in the room and seen by
 // cameras; the same bytes whatever --jobs, one scene alone as in the full run, a dataset that
 // `ov9d check` accepts and whose oracle poses are exact, annotated objects inside the room, and
-// refusals with one `error:` line.
+// refusals with one `error:` line; measured after physics (no object inside another, none
+// floating) and resumable after SIGKILL.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "file_tree.h"
+#include "killed_runs.h"
 #include "ov9d/core/transform.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/predictions.h"
+#include "ov9d/mesh/load_mesh.h"
+#include "physics/physics_test_util.h"
 #include "process_kill.h"
 #include "run_cli.h"
 
@@ -61,6 +67,10 @@ CliResult* RenderMulti::one_ = nullptr;
 
 TEST_F(RenderMulti, SameBytesWhateverTheThreadCount) {
     EXPECT_NE(one_->out.find("2 scenes, 6 frames (6 rendered, 0 already done) in 2 scene folders"),
+              std::string::npos)
+        << one_->out;
+    // The example set's 4 objects are fewer than the 5–20 a scene draws, and the summary says so.
+    EXPECT_NE(one_->out.find("the object set has 4 objects, fewer than the up to "),
               std::string::npos)
         << one_->out;
     const std::string two = *dir_ + "/two";
@@ -124,24 +134,91 @@ TEST_F(RenderMulti, CheckAcceptsItAndTheOraclePosesAreExact) {
 }
 
 TEST_F(RenderMulti, AnnotatedObjectsLieInTheRoomAndRestOnSomething) {
-    // World = cam_from_world⁻¹ · cam_from_model: every annotated object's centre is inside the
-    // 4 m room, above the floor and below 1 m (nothing floats high after physics).
+    // World = cam_from_world⁻¹ · cam_from_model, measured on the dataset's own models (mm) with
+    // an inside test that shares nothing with Bullet (qhull's hulls, surface samples): no object
+    // deep inside another, and each on the floor (z = 0) or touching another object.
     const std::string scene = one() + "/train/000000";
     const SceneCameras cameras = read_scene_camera(scene + "/scene_camera.json");
     const SceneGt gt = read_scene_gt(scene + "/scene_gt.json");
     ASSERT_EQ(gt.size(), 3u);
+    std::map<int, MeasuredBody> bodies;  // by obj_id
+    double deepest = -1e9;
+    const auto body = [&](int obj_id) -> const MeasuredBody& {
+        if (!bodies.count(obj_id)) {
+            char name[32];
+            std::snprintf(name, sizeof name, "/models/obj_%06d.ply", obj_id);
+            bodies.emplace(obj_id, measured(load_mesh(one() + name), 7, 2000));
+        }
+        return bodies.at(obj_id);
+    };
     for (const auto& [im, instances] : gt) {
+        SCOPED_TRACE("image " + std::to_string(im));
         ASSERT_TRUE(cameras.at(im).cam_from_world.has_value());
         const RigidTransform world_from_cam = cameras.at(im).cam_from_world->inverse();
-        EXPECT_GE(instances.size(), 3u);  // 5–20 drawn; a few may leave the room
+        ASSERT_GE(instances.size(), 3u);  // 5–20 drawn; a few may leave the room
+        std::vector<RigidTransform> world_from_model;
         for (const SceneGtInstance& g : instances) {
-            const Vec3 centre_world = (world_from_cam * g.cam_from_model).t;
+            world_from_model.push_back(world_from_cam * g.cam_from_model);
+            const Vec3 centre_world = world_from_model.back().t;
             EXPECT_LT(std::abs(centre_world.x()), 2000);
             EXPECT_LT(std::abs(centre_world.y()), 2000);
-            EXPECT_GT(centre_world.z(), 0);
-            EXPECT_LT(centre_world.z(), 1000);
         }
+        int on_others = 0;
+        for (size_t a = 0; a < instances.size(); ++a) {
+            SCOPED_TRACE("instance " + std::to_string(a));
+            const MeasuredBody& ma = body(instances[a].obj_id);
+            const double low = lowest_z(ma, world_from_model[a]);
+            EXPECT_GT(low, -0.5);  // not sunk into the floor beyond the hull's simplification
+            double nearest = 1e9;
+            for (size_t b = 0; b < instances.size(); ++b) {
+                if (b == a) continue;
+                const double depth = penetration(ma, world_from_model[a], body(instances[b].obj_id),
+                                                 world_from_model[b]);
+                // Bullet lets resting contacts sink into the two 1 mm margins and a little past
+                // them: 1.07 mm of the can into the bottle's hull here, 0.23 mm in the physics
+                // stage's pile. 1.5 mm is small beside objects of 80–250 mm.
+                EXPECT_LT(depth, 1.5) << "into instance " << b;
+                deepest = std::max(deepest, depth);
+                nearest = std::min(nearest, -depth);
+            }
+            // On the floor (its margin, 1 mm, above it) or within both margins of another's hull.
+            EXPECT_TRUE(low < 2.0 || nearest < 3.0)
+                << "floating: lowest point " << low << " mm, nearest object " << nearest << " mm";
+            if (low >= 2.0) ++on_others;
+        }
+        if (im == 0) std::printf("%d of %zu objects rest on others\n", on_others, instances.size());
     }
+    std::printf("deepest sample inside another object's hull: %.3f mm\n", deepest);
+}
+
+// Killed with SIGKILL at random moments (amid physics, frames and scene files) and run again
+// until it finishes: the same bytes as an uninterrupted run, no temporaries, and every frame
+// marked done whole after each kill.
+TEST_F(RenderMulti, KilledAtRandomMomentsAndRunAgainGivesTheSameBytes) {
+    write_text(*dir_ + "/kill.json",
+               R"({"scenes": 2, "captures": {"count": 3}, "images_per_folder": 3,
+                   "camera": {"width": 128, "height": 96}, "spp": 16, "rgb": "png", "seed": 9})");
+    const std::string ref = *dir_ + "/kill_ref", out = *dir_ + "/killed";
+    const CliResult rr = run_ov9d_argv(multi_args(*dir_ + "/kill.json", ref));
+    ASSERT_EQ(rr.exit_code, 0) << rr.err;
+    const Tree want = read_tree(ref);
+    KillPlan plan;
+    plan.args = multi_args(*dir_ + "/kill.json", out, {"--jobs", "1"});
+    plan.out = out;
+    plan.total_frames = 6;
+    plan.width = 128;
+    plan.height = 96;
+    plan.log_dir = *dir_;
+    plan.delay_seed = 20261216;
+    plan.max_delay_ms = 1500;  // a scene's physics takes 1–3 s before its first frame
+    const KillHistory h = kill_and_rerun_until_done(plan);
+    ASSERT_TRUE(h.finished) << h.log;
+    EXPECT_GE(h.kills, 3) << h.log;
+    EXPECT_GE(h.mid_run_kills, 1) << h.log;
+    EXPECT_EQ(int(frame_records(out).size()), 6) << h.log;
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{}) << h.log;
+    EXPECT_EQ(tree_differences(want, read_tree(out)), "") << h.log;
+    std::printf("%s", h.log.c_str());
 }
 
 TEST_F(RenderMulti, BadInputIsOneErrorLine) {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "file_tree.h"
+#include "killed_runs.h"
 #include "ov9d/io/bop_images.h"
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
@@ -100,87 +101,6 @@ std::vector<std::string> single_args(const std::string& recipe, const std::strin
                                      "--recipe", recipe,   "--out",     out};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
-}
-
-// Files named like the writer's temporaries: a leading '.' and ".tmp." in the name.
-std::vector<std::string> temporaries(const fs::path& root) {
-    std::vector<std::string> found;
-    std::error_code ec;
-    if (!fs::is_directory(root, ec)) return found;
-    for (const auto& e : fs::recursive_directory_iterator(root)) {
-        const std::string name = e.path().filename().string();
-        if (name.size() > 1 && name[0] == '.' && contains(name, ".tmp."))
-            found.push_back(fs::relative(e.path(), root).generic_string());
-    }
-    return found;
-}
-
-bool is_record_name(const std::string& name) {
-    return name.size() == 11 && name.compare(6, 5, ".json") == 0 &&
-           std::all_of(name.begin(), name.begin() + 6, [](char c) { return c >= '0' && c <= '9'; });
-}
-
-// Frame records: <root>/.ov9d/frames/<split>/<scene>/<im_id>.json, relative to frames/.
-std::vector<fs::path> frame_records(const fs::path& root) {
-    std::vector<fs::path> records;
-    const fs::path frames = root / ".ov9d" / "frames";
-    std::error_code ec;
-    if (!fs::is_directory(frames, ec)) return records;
-    // ov9d may be writing there: no throwing on files that come and go.
-    for (auto it = fs::recursive_directory_iterator(frames, ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        std::error_code type_ec;
-        if (it->is_regular_file(type_ec) && is_record_name(it->path().filename().string()))
-            records.push_back(fs::relative(it->path(), frames, type_ec));
-    }
-    std::sort(records.begin(), records.end());
-    return records;
-}
-
-// For every frame record: the frame's images (PNG RGB) exist and decode whole (the readers
-// check a PNG runs to its IEND chunk) at the camera's size. A record must never precede its
-// images. Returns the number of records.
-int expect_recorded_frames_whole(const fs::path& root, int width, int height) {
-    const std::vector<fs::path> records = frame_records(root);
-    for (const fs::path& rel : records) {
-        auto part = rel.begin();
-        const std::string split = (part++)->string();
-        const std::string scene = (part++)->string();
-        const std::string im = rel.stem().string();
-        const fs::path dir = root / split / scene;
-        size_t instances = 0;
-        try {
-            const Json record = read_json((root / ".ov9d" / "frames" / rel).string());
-            instances = record.at("scene_gt").size();
-        } catch (const std::exception& e) {
-            ADD_FAILURE() << "record " << rel << " does not parse: " << e.what();
-            continue;
-        }
-        EXPECT_GE(instances, 1u) << rel;
-        const auto check = [&](const std::string& what, auto read) {
-            try {
-                const auto image = read();
-                EXPECT_EQ(image.width, width) << what;
-                EXPECT_EQ(image.height, height) << what;
-            } catch (const std::exception& e) {
-                ADD_FAILURE() << "frame " << rel << " is recorded done but its " << what
-                              << " is not whole: " << e.what();
-            }
-        };
-        const std::string rgb = (dir / "rgb" / (im + ".png")).string();
-        const std::string depth = (dir / "depth" / (im + ".png")).string();
-        const std::string nocs = (dir / "nocs" / (im + ".png")).string();
-        check(rgb, [&] { return read_rgb_image(rgb); });
-        check(depth, [&] { return read_depth_png(depth); });
-        check(nocs, [&] { return read_nocs_png(nocs); });
-        for (size_t g = 0; g < instances; ++g)
-            for (const char* folder : {"mask", "mask_visib"}) {
-                const std::string mask =
-                    (dir / folder / (im + "_" + im_name(int(g)) + ".png")).string();
-                check(mask, [&] { return read_mask_png(mask); });
-            }
-    }
-    return int(records.size());
 }
 
 // Same structure, numbers within `tol`.
@@ -317,64 +237,27 @@ TEST(RenderSingle, KilledAtRandomMomentsAndRunAgainGivesTheSameBytes) {
     const int total = int(frame_records(ref).size());
     ASSERT_EQ(total, 32);
 
-    constexpr int kKillRounds = 4, kMaxAttempts = 12;
-    std::mt19937 rng(20261212);  // the same delays every time the test runs
-    std::uniform_int_distribution<int> delay_ms(50, 600);
-    SpawnOptions logs;
-    logs.out_path = ws.path("out.txt");
-    logs.err_path = ws.path("err.txt");
-    std::ostringstream history;
-    int kills = 0, mid_run_kills = 0;
-    bool finished = false;
-    for (int attempt = 0; attempt < kMaxAttempts && kills < kKillRounds && !finished; ++attempt) {
-        const int before = int(frame_records(out).size());
-        const int delay = delay_ms(rng);
-        const pid_t pid = spawn_ov9d(single_args(recipe, out, {"--jobs", "1"}), logs);
-        int code = -1;
-        bool exited = false;
-        // The first round counts its delay from the start (start-up, loading, claiming the
-        // folder); the later ones from this attempt's first finished frame, so that they land
-        // amid frames, scene files and the next object's loading, not always in the start-up.
-        if (attempt > 0) {
-            const auto deadline = Clock::now() + std::chrono::seconds(60);
-            while (!(exited = child_exited(pid, &code)) &&
-                   int(frame_records(out).size()) == before && Clock::now() < deadline)
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }
-        if (!exited) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(delay));
-            code = kill_child(pid);
-        }
-        const int after = int(frame_records(out).size());
-        history << "attempt " << attempt << ": " << (code == 128 + SIGKILL ? "killed" : "exited")
-                << " (" << code << ") after " << delay << " ms, frames done " << before << " → "
-                << after << "\n";
-        if (code == 128 + SIGKILL) {
-            ++kills;
-            if (after > 0 && after < total) ++mid_run_kills;
-            // Whatever the moment, a frame marked done has whole images.
-            expect_recorded_frames_whole(out, 128, 96);
-        } else {
-            ASSERT_EQ(code, 0) << history.str() << slurp(logs.err_path);
-            finished = true;
-        }
-    }
-    if (!finished) {
-        const CliResult r = run_ov9d_argv(single_args(recipe, out, {"--jobs", "1"}));
-        history << "last run: exit " << r.exit_code << ": " << r.out;
-        ASSERT_EQ(r.exit_code, 0) << history.str() << r.err;
-    }
-    EXPECT_GE(kills, 3) << history.str();
-    EXPECT_GE(mid_run_kills, 1) << history.str();
-    EXPECT_EQ(temporaries(out), std::vector<std::string>{}) << history.str();
-    EXPECT_EQ(tree_differences(want, read_tree(out)), "") << history.str();
+    KillPlan plan;
+    plan.args = single_args(recipe, out, {"--jobs", "1"});
+    plan.out = out;
+    plan.total_frames = total;
+    plan.width = 128;
+    plan.height = 96;
+    plan.log_dir = ws.path("");
+    plan.delay_seed = 20261212;
+    const KillHistory h = kill_and_rerun_until_done(plan);
+    ASSERT_TRUE(h.finished) << h.log;
+    EXPECT_GE(h.kills, 3) << h.log;
+    EXPECT_GE(h.mid_run_kills, 1) << h.log;
+    EXPECT_EQ(temporaries(out), std::vector<std::string>{}) << h.log;
+    EXPECT_EQ(tree_differences(want, read_tree(out)), "") << h.log;
 
     // A finished run, run again, renders nothing and changes nothing.
     const CliResult again = run_ov9d_argv(single_args(recipe, out));
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_TRUE(contains(again.out, "32 frames (0 rendered, 32 already done)")) << again.out;
     EXPECT_EQ(tree_differences(want, read_tree(out)), "");
-    std::printf("%s", history.str().c_str());
+    std::printf("%s", h.log.c_str());
 }
 
 // A kill between creating <out>/.ov9d and renaming run.json into place leaves the folder with

@@ -63,11 +63,13 @@ void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
         std::printf("  %d scenes drawn again after their physics failed\n", r.physics_retries);
     if (r.objects_left_room > 0)
         std::printf("  %d objects left the room and are not annotated\n", r.objects_left_room);
-    if (r.objects_reused > 0)
+    if (r.objects_reused > 0) {
+        const int most = r.most_objects_drawn, size = std::max(1, r.object_set_size);
         std::printf(
-            "  %d scenes drew objects with replacement (the set is smaller than the "
-            "count)\n",
-            r.objects_reused);
+            "  the object set has %d objects, fewer than the up to %d a scene drew: %d scenes "
+            "drew with replacement (each object at most %d times in a scene)\n",
+            r.object_set_size, most, r.objects_reused, (most + size - 1) / size);
+    }
     if (r.frames_rescaled > 0)
         std::printf("  %d frames with a depth_scale above the recipe's\n", r.frames_rescaled);
     if (r.dropped_samples > 0)

@@ -19,7 +19,9 @@ void corrupt_nocs(std::vector<Vec3>* nocs01, double sigma, double outlier_fracti
     for (std::size_t k = 0; k < outliers && k < n; ++k) {
         const std::size_t j = k + rng.below(std::uint32_t(n - k));
         std::swap(order[k], order[j]);
-        v[order[k]] = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+        // One draw a statement (arguments have no evaluation order): z, y, x as g++ drew them.
+        const double z = rng.uniform(), y = rng.uniform(), x = rng.uniform();
+        v[order[k]] = Vec3(x, y, z);
     }
 }
 

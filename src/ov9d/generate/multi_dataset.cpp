@@ -194,7 +194,11 @@ void render_scene(MultiRun* run, ObjectLibrary& targets, ObjectLibrary* distract
     run->report.scenes_simulated++;
     run->add(&StageSeconds::load, load_s);
     run->report.objects_left_room += int(drawn.settling.left_room.size());
-    if (drawn.draw.objects_with_replacement) run->report.objects_reused++;
+    if (drawn.draw.objects_with_replacement) {
+        run->report.objects_reused++;
+        run->report.most_objects_drawn =
+            std::max(run->report.most_objects_drawn, int(drawn.draw.objects.size()));
+    }
     for (int index : drawn.draw.objects)
         if (const LoadedObject* object = targets.get(index);
             object && run->registered.insert(index).second)
@@ -268,6 +272,7 @@ MultiDatasetReport render_multi_dataset(const MultiDatasetJob& job) {
     MultiDatasetReport& report = run.report;
     report.scenes = scene_end - job.scene_begin;
     report.scene_folders = int(folders.size());
+    report.object_set_size = targets.size();
     report.broken = targets.broken();
     if (distractors)
         for (const auto& b : distractors->broken()) report.broken.push_back(b);

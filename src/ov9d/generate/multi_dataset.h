@@ -39,9 +39,11 @@ struct MultiDatasetReport {
     int frames_reused = 0;
     int frames_rescaled = 0;  // with a depth_scale above the recipe's
     std::int64_t dropped_samples = 0;
-    int physics_retries = 0;    // scenes simulated again (exploded) …
-    int objects_left_room = 0;  // … and objects that left the room (not annotated)
-    int objects_reused = 0;     // slots filled with replacement (the set was too small)
+    int physics_retries = 0;     // scenes simulated again (exploded) …
+    int objects_left_room = 0;   // … and objects that left the room (not annotated)
+    int objects_reused = 0;      // scenes that drew with replacement (the set was too small) …
+    int object_set_size = 0;     // … from a set this large …
+    int most_objects_drawn = 0;  // … for a scene of this many objects at most
     std::vector<std::pair<std::string, std::string>> broken;  // name, error: skipped
     StageSeconds seconds;      // load, gt (camera checks included), rgb, write
     int scenes_simulated = 0;  // scenes with frames to render (physics ran for them)

@@ -90,7 +90,12 @@ SingleView sample_single_view(const SingleRecipe& recipe, double diagonal_mm, st
     out.background_color = draw(background_rng, recipe.background.color);
     if (recipe.background.type == BackgroundType::Images && background_images > 0) {
         out.background_image = int(background_rng.below(std::uint32_t(background_images)));
-        out.background_crop01 = Vec2(background_rng.uniform(), background_rng.uniform());
+        // One draw a statement: a call's arguments have no evaluation order in C++ (g++ takes
+        // them right to left, clang left to right), and the bytes must not depend on the
+        // compiler. y first keeps the datasets g++ builds made.
+        const double crop_y = background_rng.uniform();
+        const double crop_x = background_rng.uniform();
+        out.background_crop01 = Vec2(crop_x, crop_y);
     }
     return out;
 }
