@@ -5,33 +5,11 @@
 #include <sstream>
 
 #include "bench_timing.h"
+#include "blender_process.h"
 #include "ov9d/core/error.h"
 
 namespace ov9d::bench {
 namespace {
-
-std::string shell_quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-// Runs a shell command, returns its exit status and puts stdout + stderr in `output`.
-int run_command(const std::string& command, std::string* output) {
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) return -1;
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) output->append(buf, n);
-    return pclose(pipe);
-}
-
-// "key=value" from the CYCLES_BENCH line.
-double field(const std::string& line, const std::string& key) {
-    const size_t at = line.find(" " + key + "=");
-    if (at == std::string::npos) throw Error("cycles", "no " + key + " in: " + line);
-    return std::stod(line.substr(at + key.size() + 2));
-}
 
 // Blender's time code, "[HH:]MM:SS.ss", in seconds; −1 if empty.
 double parse_timecode(const std::string& s) {
@@ -44,12 +22,6 @@ double parse_timecode(const std::string& s) {
 }
 
 }  // namespace
-
-bool blender_available(const std::string& blender) {
-    std::string out;
-    return run_command(shell_quote(blender) + " --version", &out) == 0 &&
-           out.find("Blender") != std::string::npos;
-}
 
 CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
     const std::string dir =
@@ -64,10 +36,7 @@ CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
     const int status = run_command(command, &output);
     CyclesRun run;
     run.process_s = seconds_since(t0);
-    const size_t at = output.find("CYCLES_BENCH");
-    if (status != 0 || at == std::string::npos)
-        throw Error("cycles", "blender failed (status " + std::to_string(status) + "):\n" + output);
-    const std::string line = output.substr(at, output.find('\n', at) - at);
+    const std::string line = tagged_line(output, status, "CYCLES_BENCH");
     run.spp = spp;
     run.render_s = field(line, "render_s");
     run.png = dir + "/cycles.png";

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "blender_process.h"
 #include "srgb8_image.h"
 
 namespace ov9d::bench {
@@ -22,9 +23,6 @@ struct CyclesRun {
     Srgb8Image image;
     std::string png;
 };
-
-// True if `blender --version` runs.
-bool blender_available(const std::string& blender);
 
 // Renders one frame at `spp` with the Standard view transform and `seed`; throws ov9d::Error
 // (with Blender's output) if it fails.
