@@ -135,18 +135,23 @@ TEST(GroupMetrics, RelativeAgreesWithThePlainDefinition) {
                                                {2, symmetry_model(turning)}};
     std::vector<EvalInstance> instances;
     Rng rng(8);
+    // One draw a statement: a call's arguments have no evaluation order.
+    const auto normal3 = [&rng] {
+        const double x = rng.normal(), y = rng.normal(), z = rng.normal();
+        return Vec3(x, y, z);
+    };
+    const auto turn = [&](double max_rad) {
+        const Vec3 axis = normal3();
+        return axis_angle(axis, max_rad * rng.uniform());
+    };
     for (int i = 0; i < 60; ++i) {
         EvalInstance e;
         e.obj_id = 1 + i % 2;
         e.category = "c";
         e.posed = true;
-        const RigidTransform gt{
-            axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), 3 * rng.uniform()),
-            Vec3(0, 0, 700)};
+        const RigidTransform gt{turn(3), Vec3(0, 0, 700)};
         // A common offset, noise of a few degrees and centimetres, some symmetric flips.
-        const RigidTransform noise{
-            axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), 0.12 * rng.uniform()),
-            Vec3(rng.normal(), rng.normal(), rng.normal()) * 25};
+        const RigidTransform noise{turn(0.12), normal3() * 25};
         const RigidTransform flip{axis_angle(Vec3::UnitY(), i % 3 == 0 ? M_PI : 0.7 * i),
                                   Vec3::Zero()};
         const RigidTransform pred = gt * (e.obj_id == 2 || i % 3 == 0 ? flip : RigidTransform{}) *

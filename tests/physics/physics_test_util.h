@@ -18,10 +18,12 @@
 
 namespace ov9d::test {
 
-// Uniform over the sphere of rotations (a normalised Gaussian quaternion).
+// Uniform over the sphere of rotations (a normalised Gaussian quaternion). One draw a statement
+// (a call's arguments have no evaluation order): z, y, x, w, the order the tests' scenes were
+// first drawn in.
 inline Mat3 uniform_rotation(Rng& rng) {
-    Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-    return q.normalized().toRotationMatrix();
+    const double z = rng.normal(), y = rng.normal(), x = rng.normal(), w = rng.normal();
+    return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
 
 // What the scene generator will do: uniform rotations, positions in ±300 × ±300 × [0, 600] mm
@@ -32,8 +34,10 @@ inline PoseSampler drop_box_sampler(std::uint64_t seed, double half_xy_mm = 300,
         Rng rng(seed, RngPurpose::Layout, std::uint64_t(body), std::uint64_t(attempt));
         RigidTransform pose;
         pose.R = uniform_rotation(rng);
-        pose.t = Vec3(rng.uniform(-half_xy_mm, half_xy_mm), rng.uniform(-half_xy_mm, half_xy_mm),
-                      rng.uniform(0, height_mm));
+        const double z = rng.uniform(0, height_mm);
+        const double y = rng.uniform(-half_xy_mm, half_xy_mm);
+        const double x = rng.uniform(-half_xy_mm, half_xy_mm);
+        pose.t = Vec3(x, y, z);
         return pose;
     };
 }

@@ -72,7 +72,8 @@ TEST(Placement, AnImpossibleRequestNamesTheObject) {
         Rng rng(3, RngPurpose::Layout, std::uint64_t(body), std::uint64_t(attempt));
         RigidTransform pose;
         pose.R = test::uniform_rotation(rng);
-        pose.t = Vec3(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(150, 160));
+        const double z = rng.uniform(150, 160), y = rng.uniform(-10, 10), x = rng.uniform(-10, 10);
+        pose.t = Vec3(x, y, z);
         return pose;
     };
     EXPECT_EQ(test::error_of([&] { place_without_overlap(bodies, Room{}, tiny, 50); }),

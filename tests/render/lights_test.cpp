@@ -165,9 +165,14 @@ TEST(Environment, DensityIntegratesToOneAndMatchesSampledDirections) {
         Vec3 d;
         Rgb L;
         double pdf;
-        ASSERT_TRUE(env.sample(Vec2(rng.uniform(), rng.uniform()), &d, &L, &pdf));
+        const double u1 = rng.uniform(), u0 = rng.uniform();  // one draw a statement
+        ASSERT_TRUE(env.sample(Vec2(u0, u1), &d, &L, &pdf));
         ASSERT_NEAR(d.norm(), 1.0, 1e-9);
-        ASSERT_NEAR(pdf, env.pdf(d), 1e-6 * pdf + 1e-9);
+        // pdf(d) finds θ again with acos, which near a pole (θ → 0) returns it only to ε / θ:
+        // the two agree to ε / sin²θ relative, not better.
+        const Vec3 d_env = axis_angle(Vec3(1, 1, 0), 0.7) * d;
+        const double sin2 = d_env.x() * d_env.x() + d_env.z() * d_env.z();
+        ASSERT_NEAR(pdf, env.pdf(d), pdf * (1e-6 + 1e-15 / sin2) + 1e-9);
         ASSERT_EQ(L, env.radiance(d));
         estimate += luminance(L) / pdf;
     }
