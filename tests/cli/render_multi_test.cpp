@@ -1,6 +1,6 @@
 // `ov9d render multi` end to end on the example objects: objects settled in the room and seen by
 // cameras; the same bytes whatever --jobs, one scene alone as in the full run, a dataset that
-// `ov9d check` accepts and whose oracle poses are exact, annotated objects inside the room, and
+// `ov9d check`, `eval` and `vis` read and whose oracle poses are exact, annotated objects inside the room, and
 // refusals with one `error:` line; measured after physics (no object inside another, none
 // floating) and resumable after SIGKILL.
 #include <gtest/gtest.h>
@@ -18,6 +18,7 @@
 #include "ov9d/io/bop_json.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/predictions.h"
+#include "ov9d/io/rgb_image.h"
 #include "ov9d/mesh/load_mesh.h"
 #include "physics/physics_test_util.h"
 #include "process_kill.h"
@@ -103,7 +104,7 @@ TEST_F(RenderMulti, OneSceneAloneIsThatSceneOfTheFullRun) {
     EXPECT_FALSE(part.count("train/000000/scene_gt.json"));
 }
 
-TEST_F(RenderMulti, CheckAcceptsItAndTheOraclePosesAreExact) {
+TEST_F(RenderMulti, CheckEstimateEvalAndVisReadItAndTheOraclePosesAreExact) {
     const CliResult check = run_ov9d_argv({"check", one()});
     EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
     EXPECT_NE(check.out.find(" 0 errors"), std::string::npos) << check.out;
@@ -131,6 +132,29 @@ TEST_F(RenderMulti, CheckAcceptsItAndTheOraclePosesAreExact) {
         ++posed;
     }
     EXPECT_GT(posed, 6);
+
+    // eval scores the oracle on it: at least the instances posed above count within 5° 5 cm,
+    // and the report has a row per category of the set. vis draws its images.
+    const std::string report = *dir_ + "/oracle_report";
+    const CliResult ev =
+        run_ov9d_argv({"eval", "--dataset", one(), "--pred", pred, "--out", report});
+    ASSERT_EQ(ev.exit_code, 0) << ev.err;
+    const Json scores = read_json(report + "/report.json");
+    for (const char* category : {"bottle", "can", "duck", "teapot"})
+        EXPECT_TRUE(scores["categories"].contains(category)) << category << ": " << ev.out;
+    double instances = 0, within = 0;
+    for (const auto& [category, row] : scores["categories"].items()) {
+        instances += row["instances"].get<double>();
+        within += row["5°5cm"].get<double>() * row["instances"].get<double>();
+    }
+    EXPECT_EQ(instances, double(predictions.predictions.size())) << ev.out;
+    EXPECT_GE(within + 1e-6, double(posed)) << ev.out;
+    const CliResult vis = run_ov9d_argv(
+        {"vis", "--dataset", one(), "--pred", pred, "--out", *dir_ + "/vis", "--max-images", "1"});
+    ASSERT_EQ(vis.exit_code, 0) << vis.err;
+    const Rgb8Image drawn = read_rgb_image(*dir_ + "/vis/train/000000/000000.png");
+    EXPECT_GT(drawn.width, 96);  // the image beside its NOCS panels
+    EXPECT_TRUE(fs::exists(*dir_ + "/vis/train/000001/contact_sheet.png"));
 }
 
 TEST_F(RenderMulti, AnnotatedObjectsLieInTheRoomAndRestOnSomething) {
