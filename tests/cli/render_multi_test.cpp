@@ -1,8 +1,8 @@
 // `ov9d render multi` end to end on the example objects: objects settled in the room and seen by
 // cameras; the same bytes whatever --jobs, one scene alone as in the full run, a dataset that
-// `ov9d check`, `eval` and `vis` read and whose oracle poses are exact, annotated objects inside the room, and
-// refusals with one `error:` line; measured after physics (no object inside another, none
-// floating) and resumable after SIGKILL.
+// `ov9d check`, `estimate`, `eval` and `vis` read and whose oracle poses are exact, annotated
+// objects inside the room, and refusals with one `error:` line; measured after physics (no
+// object inside another, none floating) and resumable after SIGKILL.
 #include <gtest/gtest.h>
 
 #include <cmath>
