@@ -26,6 +26,12 @@ struct Options {
     bool compat = false;
 };
 
+// One draw a statement: a call's arguments have no evaluation order.
+Vec3 normal3(Rng& rng) {
+    const double x = rng.normal(), y = rng.normal(), z = rng.normal();
+    return {x, y, z};
+}
+
 void make_dataset(const Options& opt, const std::string& root, const std::string& pred_path) {
     namespace fs = std::filesystem;
     fs::remove_all(root);
@@ -60,17 +66,17 @@ void make_dataset(const Options& opt, const std::string& root, const std::string
             Rng rng(hash_keys({std::uint64_t(s), std::uint64_t(im)}));
             SceneGtInstance g;
             g.obj_id = 1 + int(rng.below(std::uint32_t(n_objects)));
-            g.cam_from_model.R =
-                axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), M_PI * rng.uniform());
-            g.cam_from_model.t =
-                Vec3(200 * rng.normal(), 150 * rng.normal(), 900 + 300 * rng.uniform());
+            const Vec3 axis = normal3(rng);
+            g.cam_from_model.R = axis_angle(axis, M_PI * rng.uniform());
+            const double tx = 200 * rng.normal(), ty = 150 * rng.normal();
+            g.cam_from_model.t = Vec3(tx, ty, 900 + 300 * rng.uniform());
             gt[im] = {g};
             const int category = (g.obj_id - 1) / opt.objects_per_category;
             const RigidTransform offset{axis_angle(Vec3::UnitZ(), 0.05 * category),
                                         Vec3(5.0 * category, 0, 0)};
-            const RigidTransform noise{
-                axis_angle(Vec3(rng.normal(), rng.normal(), rng.normal()), 0.08 * rng.normal()),
-                Vec3(rng.normal(), rng.normal(), rng.normal()) * 15};
+            const Vec3 noise_axis = normal3(rng);
+            const RigidTransform noise{axis_angle(noise_axis, 0.08 * rng.normal()),
+                                       normal3(rng) * 15};
             const RigidTransform p = g.cam_from_model * offset * noise;
             Prediction pr;
             pr.split = "test";

@@ -47,12 +47,14 @@ Correspondences make_correspondences(const Options& opt) {
     Rng rng(2024);
     Correspondences c;
     for (int i = 0; i < opt.points; ++i) {
-        Vec3 d(rng.normal(), rng.normal(), rng.normal());
+        Vec3 d;
+        for (int k = 0; k < 3; ++k) d[k] = rng.normal();  // one draw a statement
         const Vec3 p = d.normalized().cwiseProduct(Vec3(0.3, 0.2, 0.15));
         c.cam_mm.push_back(kTruth * p);
         Vec3 n = p + Vec3::Constant(0.5);
         for (int k = 0; k < 3; ++k) n[k] += opt.noise * rng.normal();
-        if (rng.uniform() < opt.outliers) n = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+        if (rng.uniform() < opt.outliers)
+            for (int k = 0; k < 3; ++k) n[k] = rng.uniform();
         c.nocs01.push_back(n);
     }
     return c;

@@ -75,10 +75,13 @@ SceneMeshes load_meshes(int objects) {
 // Uniform rotations (normalised Gaussian quaternions) and positions in the drop box.
 RigidTransform sample_drop_pose(std::uint64_t seed, int body, int attempt) {
     Rng rng(seed, RngPurpose::Layout, std::uint64_t(body), std::uint64_t(attempt));
-    const Eigen::Quaterniond q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+    // One draw a statement: a call's arguments have no evaluation order.
+    const double w = rng.normal(), x = rng.normal(), y = rng.normal(), z = rng.normal();
+    const Eigen::Quaterniond q(w, x, y, z);
     RigidTransform pose;
     pose.R = q.normalized().toRotationMatrix();
-    pose.t = Vec3(rng.uniform(-300, 300), rng.uniform(-300, 300), rng.uniform(0, 600));
+    const double tx = rng.uniform(-300, 300), ty = rng.uniform(-300, 300), tz = rng.uniform(0, 600);
+    pose.t = Vec3(tx, ty, tz);
     return pose;
 }
 
