@@ -245,6 +245,21 @@ TEST_F(RenderMulti, KilledAtRandomMomentsAndRunAgainGivesTheSameBytes) {
     std::printf("%s", h.log.c_str());
 }
 
+// Physics cut short (a quarter second: the objects still fall) is used as it stood, and the
+// summary counts the scene; the recipe's full-length scenes above are all at rest.
+TEST_F(RenderMulti, ScenesStillMovingAtTheTimeLimitAreCounted) {
+    EXPECT_EQ(one_->out.find("still moving"), std::string::npos) << one_->out;
+    write_text(*dir_ + "/short.json",
+               R"({"scenes": 1, "captures": {"count": 1}, "camera": {"width": 64, "height": 48},
+                   "spp": 1, "rgb": "png", "seed": 4,
+                   "physics": {"min_time_s": 0.25, "max_time_s": 0.25, "check_interval_s": 0.25}})");
+    const CliResult r = run_ov9d_argv(multi_args(*dir_ + "/short.json", *dir_ + "/short"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 scenes were still moving at the recipe's physics.max_time_s"),
+              std::string::npos)
+        << r.out;
+}
+
 TEST_F(RenderMulti, BadInputIsOneErrorLine) {
     const CliResult range =
         run_ov9d_argv(multi_args(recipe(), *dir_ + "/bad", {"--only-scenes", "2:1"}));

@@ -61,6 +61,11 @@ void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
             r.physics_s, s.gt, s.rgb, s.write);
     if (r.physics_retries > 0)
         std::printf("  %d scenes drawn again after their physics failed\n", r.physics_retries);
+    if (r.scenes_still_moving > 0)
+        std::printf(
+            "  %d scenes were still moving at the recipe's physics.max_time_s and are used as "
+            "they stood (as BlenderProc does)\n",
+            r.scenes_still_moving);
     if (r.objects_left_room > 0)
         std::printf("  %d objects left the room and are not annotated\n", r.objects_left_room);
     if (r.objects_reused > 0) {

@@ -194,6 +194,7 @@ void render_scene(MultiRun* run, ObjectLibrary& targets, ObjectLibrary* distract
     run->report.scenes_simulated++;
     run->add(&StageSeconds::load, load_s);
     run->report.objects_left_room += int(drawn.settling.left_room.size());
+    if (!drawn.settling.at_rest) run->report.scenes_still_moving++;
     if (drawn.draw.objects_with_replacement) {
         run->report.objects_reused++;
         run->report.most_objects_drawn =
