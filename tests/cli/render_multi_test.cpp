@@ -71,8 +71,7 @@ TEST_F(RenderMulti, SameBytesWhateverTheThreadCount) {
               std::string::npos)
         << one_->out;
     // The example set's 4 objects are fewer than the 5–20 a scene draws, and the summary says so.
-    EXPECT_NE(one_->out.find("the object set has 4 objects, fewer than the up to "),
-              std::string::npos)
+    EXPECT_NE(one_->out.find("the object set's 4 objects are fewer than the "), std::string::npos)
         << one_->out;
     const std::string two = *dir_ + "/two";
     const CliResult r = run_ov9d_argv(multi_args(recipe(), two, {"--jobs", "2"}));

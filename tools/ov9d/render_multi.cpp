@@ -71,8 +71,8 @@ void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
     if (r.objects_reused > 0) {
         const int most = r.most_objects_drawn, size = std::max(1, r.object_set_size);
         std::printf(
-            "  the object set has %d objects, fewer than the up to %d a scene drew: %d scenes "
-            "drew with replacement (each object at most %d times in a scene)\n",
+            "  the object set's %d objects are fewer than the %d the largest scene drew: %d "
+            "scenes drew with replacement (each object at most %d times in a scene)\n",
             r.object_set_size, most, r.objects_reused, (most + size - 1) / size);
     }
     if (r.frames_rescaled > 0)
