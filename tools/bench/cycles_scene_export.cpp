@@ -1,0 +1,125 @@
+#include "cycles_scene_export.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "ov9d/core/error.h"
+#include "ov9d/io/bop_json.h"
+#include "ov9d/mesh/texture_image.h"
+
+namespace ov9d::bench {
+namespace {
+
+Json rgb_json(const Eigen::Vector3f& c) {
+    return Json::array({c.x(), c.y(), c.z()});
+}
+
+// The OBJ block of one surface: positions in metres, v flipped back to OBJ's bottom-up rows,
+// normals rotated into the world, one `usemtl` per material run.
+struct ObjCounts {
+    int vertices = 0, uvs = 0, normals = 0;  // written so far: OBJ indexes each list apart
+};
+
+void write_surface(std::ofstream& obj, const ExportedSurface& s, ObjCounts* written) {
+    const Mesh& m = *s.mesh;
+    obj << "o " << s.name << "\n";
+    for (const Eigen::Vector3f& p : m.positions) {
+        const Vec3 w = s.world_from_model * p.cast<double>() * 1e-3;
+        obj << "v " << w.x() << " " << w.y() << " " << w.z() << "\n";
+    }
+    for (const Eigen::Vector2f& uv : m.corner_uvs)
+        obj << "vt " << uv.x() << " " << 1 - uv.y() << "\n";
+    for (const Eigen::Vector3f& n : m.corner_normals) {
+        const Vec3 w = s.world_from_model.R * n.cast<double>();
+        obj << "vn " << w.x() << " " << w.y() << " " << w.z() << "\n";
+    }
+    int current = -1;
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+        const int material = m.triangle_materials.empty() ? 0 : m.triangle_materials[t];
+        if (material != current) {
+            obj << "usemtl " << s.name << "_m" << material << "\n";
+            current = material;
+        }
+        obj << "f";
+        for (int k = 0; k < 3; ++k) {
+            const int corner = int(3 * t) + k + 1;
+            obj << " " << written->vertices + m.triangles[t][k] + 1;
+            if (m.has_uvs() || m.has_normals()) obj << "/";
+            if (m.has_uvs()) obj << written->uvs + corner;
+            if (m.has_normals()) obj << "/" << written->normals + corner;
+        }
+        obj << "\n";
+    }
+    written->vertices += int(m.positions.size());
+    written->uvs += int(m.corner_uvs.size());
+    written->normals += int(m.corner_normals.size());
+}
+
+}  // namespace
+
+std::string write_cycles_scene(const std::string& dir, const std::vector<ExportedSurface>& surfaces,
+                               const ExportedPointLight& light, const Camera& camera,
+                               const ExportedRender& render) {
+    std::filesystem::create_directories(dir);
+    std::ofstream obj(dir + "/scene.obj");
+    obj.precision(9);
+    Json materials = Json::object();
+    std::map<const Texture*, std::string> texture_files;
+    ObjCounts written;
+    for (const ExportedSurface& s : surfaces) {
+        write_surface(obj, s, &written);
+        std::vector<bool> used(s.materials->size(), s.mesh->triangle_materials.empty());
+        for (int material : s.mesh->triangle_materials) used.at(size_t(material)) = true;
+        for (size_t i = 0; i < s.materials->size(); ++i) {
+            if (!used[i]) continue;  // no `usemtl` names it: Blender makes no material for it
+            const Material& m = (*s.materials)[i];
+            Json j = {{"base_color", rgb_json(m.base_color_factor.head<3>())},
+                      {"metallic", m.metallic},
+                      {"roughness", m.roughness},
+                      {"specular", i < s.specular_levels.size() ? s.specular_levels[i] : 0.5},
+                      {"emission", rgb_json(m.emission)}};
+            if (m.base_color_texture >= 0) {
+                const Texture* texture = &s.mesh->textures.at(size_t(m.base_color_texture));
+                auto it = texture_files.find(texture);
+                if (it == texture_files.end()) {
+                    const std::string file =
+                        dir + "/tex_" + std::to_string(texture_files.size()) + ".png";
+                    write_texture_png(*texture, file);
+                    it = texture_files.emplace(texture, file).first;
+                }
+                j["texture"] = it->second;
+            }
+            materials[s.name + "_m" + std::to_string(i)] = j;
+        }
+    }
+    if (!obj) throw Error(dir + "/scene.obj", "could not be written");
+    const RigidTransform world_from_cam = camera.cam_from_world.inverse();
+    Json rows = Json::array();
+    for (int r = 0; r < 3; ++r)
+        rows.push_back({world_from_cam.R(r, 0), world_from_cam.R(r, 1), world_from_cam.R(r, 2),
+                        world_from_cam.t(r) * 1e-3});
+    rows.push_back({0.0, 0.0, 0.0, 1.0});
+    const Vec3 p = light.position_world_mm * 1e-3;
+    const Json scene = {{"obj", dir + "/scene.obj"},
+                        {"materials", materials},
+                        {"point_light",
+                         {{"position_m", {p.x(), p.y(), p.z()}},
+                          {"color", {light.color.x(), light.color.y(), light.color.z()}},
+                          {"power_w", light.power_w}}},
+                        {"camera",
+                         {{"width", camera.width},
+                          {"height", camera.height},
+                          {"fx", camera.K(0, 0)},
+                          {"fy", camera.K(1, 1)},
+                          {"cx", camera.K(0, 2)},
+                          {"cy", camera.K(1, 2)},
+                          {"world_from_cam_opencv", rows}}},
+                        {"max_bounces", render.max_bounces},
+                        {"clamp_indirect", render.clamp_indirect}};
+    const std::string path = dir + "/scene.json";
+    std::ofstream(path) << scene.dump(1);
+    return path;
+}
+
+}  // namespace ov9d::bench
