@@ -98,30 +98,15 @@ Ov9dRun render_ov9d(const BenchScene& s, int spp, std::uint64_t seed) {
     return {images.timings.rgb_s, to_srgb8(images.rgb_linear)};
 }
 
-// The slots' surfaces as the renderer sees them, with the levels the scene drew.
+// The room, the ceiling panel and the settled objects as the renderer sees them.
 std::string export_for_blender(const Options& opt, const BenchScene& s) {
-    std::vector<ExportedSurface> surfaces;
-    std::vector<std::vector<Material>> room_materials = {s.room.materials, s.ceiling.materials};
-    surfaces.push_back({"room", &s.room, &room_materials[0], {}, {}});
-    surfaces.push_back({"ceiling", &s.ceiling, &room_materials[1], {}, {}});
+    std::vector<ExportedSurface> surfaces = {{"room", &s.room, &s.room.materials, {}},
+                                             {"ceiling", &s.ceiling, &s.ceiling.materials, {}}};
     for (size_t i = 0; i < s.settling.objects.size(); ++i) {
         const PlacedObject& o = s.settling.objects[i];
-        ExportedSurface e{"object" + std::to_string(i),
-                          &o.object->model.mesh,
-                          &o.materials,
-                          o.world_from_model,
-                          {}};
-        // The drawn level survives scene_materials() as the dielectric's Ks, or as twice the
-        // metal's specular weight.
-        for (const Material& m : o.materials)
-            e.specular_levels.push_back(m.specular.x() > 0 ? m.specular.x()
-                                                           : m.specular_weight / 2.0);
-        surfaces.push_back(e);
+        surfaces.push_back({"object" + std::to_string(i), &o.object->model.mesh, &o.materials,
+                            o.world_from_model});
     }
-    for (ExportedSurface& e : surfaces)
-        if (e.specular_levels.empty())
-            for (const Material& m : *e.materials)
-                e.specular_levels.push_back(0.5 * m.specular_weight);
     ExportedPointLight light{s.draw.point_light.position_world, s.draw.point_light.color,
                              s.recipe.lights.point.power_w};
     return write_cycles_scene(opt.out_dir + "/blender", surfaces, light, s.camera,

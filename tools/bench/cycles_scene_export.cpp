@@ -15,6 +15,13 @@ Json rgb_json(const Eigen::Vector3f& c) {
     return Json::array({c.x(), c.y(), c.z()});
 }
 
+// Blender's "Specular" level (F0 = 0.08 · level) of a material as the renderer shades it: a
+// dielectric's MTL-style Ks where it has one (scene_materials() puts the drawn level there),
+// else half its glTF specular weight (weight 1 = F0 0.04 = level 0.5; 0 = Lambert only).
+double specular_level(const Material& m) {
+    return m.specular.x() > 0 ? m.specular.x() : 0.5 * m.specular_weight;
+}
+
 // The OBJ block of one surface: positions in metres, v flipped back to OBJ's bottom-up rows,
 // normals rotated into the world, one `usemtl` per material run.
 struct ObjCounts {
@@ -77,7 +84,7 @@ std::string write_cycles_scene(const std::string& dir, const std::vector<Exporte
             Json j = {{"base_color", rgb_json(m.base_color_factor.head<3>())},
                       {"metallic", m.metallic},
                       {"roughness", m.roughness},
-                      {"specular", i < s.specular_levels.size() ? s.specular_levels[i] : 0.5},
+                      {"specular", specular_level(m)},
                       {"emission", rgb_json(m.emission)}};
             if (m.base_color_texture >= 0) {
                 const Texture* texture = &s.mesh->textures.at(size_t(m.base_color_texture));

@@ -18,8 +18,6 @@ struct ExportedSurface {
     const Mesh* mesh = nullptr;
     const std::vector<Material>* materials = nullptr;  // as many as the mesh's
     RigidTransform world_from_model;                   // mm
-    // Blender's "Specular" level of each material (F0 = 0.08 · level), as the scene drew it.
-    std::vector<double> specular_levels;
 };
 
 struct ExportedPointLight {
