@@ -33,6 +33,7 @@ find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(Qhull REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config names /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -77,7 +78,7 @@ ov9d_stage(io DEPENDS core PUBLIC_LIBS nlohmann_json::nlohmann_json PkgConfig::O
 # TinyGLTF before assimp: libdraco (an assimp dependency) exports a private copy of tinygltf's
 # symbols with another ABI, and the dynamic linker binds to whichever library comes first.
 ov9d_stage(mesh DEPENDS core io PRIVATE_LIBS TinyGLTF::TinyGLTF assimp::assimp Qhull::qhull_r)
-ov9d_stage(symmetry DEPENDS core io mesh)
+ov9d_stage(symmetry DEPENDS core io mesh PRIVATE_LIBS TBB::tbb nanoflann::nanoflann)
 ov9d_stage(scene DEPENDS core io)
 ov9d_stage(physics DEPENDS core io mesh PRIVATE_LIBS PkgConfig::BULLET)
 ov9d_stage(render DEPENDS core io mesh PUBLIC_LIBS embree PRIVATE_LIBS TBB::tbb)

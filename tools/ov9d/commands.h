@@ -34,4 +34,7 @@ void add_eval_command(CLI::App& app, Action* action);
 // Registers `ov9d vis` (tools/ov9d/vis.cpp).
 void add_vis_command(CLI::App& app, Action* action);
 
+// Registers the `ov9d annotate` group (tools/ov9d/annotate.cpp).
+void add_annotate_command(CLI::App& app, Action* action);
+
 }  // namespace ov9d::cli

@@ -25,7 +25,8 @@ const char* kDescription =
     "  ov9d check /tmp/oo3d9d_single               verify a BOP dataset, ours or not\n"
     "  ov9d estimate --dataset /tmp/oo3d9d_single --method nocs --nocs gt --out pred.json\n"
     "  ov9d eval --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/report\n"
-    "  ov9d vis --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/vis\n";
+    "  ov9d vis --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/vis\n"
+    "  ov9d annotate propose examples/objects --out /tmp/annotations   symmetry proposals\n";
 
 }  // namespace
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     ov9d::cli::add_estimate_command(app, &action);
     ov9d::cli::add_eval_command(app, &action);
     ov9d::cli::add_vis_command(app, &action);
+    ov9d::cli::add_annotate_command(app, &action);
 
     try {
         app.parse(argc, argv);

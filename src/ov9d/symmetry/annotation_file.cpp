@@ -3,39 +3,156 @@
 #include <filesystem>
 
 #include "ov9d/core/error.h"
-#include "ov9d/io/bop_json.h"
+#include "ov9d/io/atomic_file.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/json_fields.h"
 #include "ov9d/io/json_reader.h"
 
 namespace ov9d {
+namespace {
 
-SymmetryAnnotation read_symmetry_annotation(const std::string& path) {
-    const Json json = read_json(path);
-    JsonReader reader(json, path, UnknownKeys::Error, "", "see annotations/schema.json");
+constexpr const char* kStatusNames[] = {"proposed", "accepted", "rejected", "edited"};
+
+Json vec3_json(const Vec3& v) {
+    return Json::array({v.x(), v.y(), v.z()});
+}
+
+ProposalRecord read_proposal(JsonReader reader) {
+    ProposalRecord p;
+    for (JsonReader& axis : reader.elements("axes")) {
+        ProposedAxis a;
+        a.axis = axis.vec3("axis");
+        if (!(a.axis.norm() > 0)) axis.fail("axis", "is zero");
+        a.axis.normalize();
+        a.offset_mm = axis.vec3("offset");
+        a.order = axis.integer("order");
+        if (a.order != 0 && (a.order < 2 || a.order > 1000))
+            axis.fail("order",
+                      "is " + std::to_string(a.order) + ", expected 0 (continuous) or 2 or more");
+        a.shape_score = axis.number("shape_score", 0);
+        a.far_score = axis.number("far_score", 0);
+        a.color_score = axis.number("color_score", 0);
+        a.approximate = axis.boolean("approximate", false);
+        a.texture_breaks = axis.boolean("texture_breaks", false);
+        p.axes.push_back(a);
+    }
+    p.texture_breaks = reader.boolean("texture_breaks", false);
+    p.nearest_rejected_shape = reader.number("nearest_rejected_shape", 1);
+    p.shape_floor = reader.number("shape_floor", 0);
+    p.by = reader.string("by", "");
+    return p;
+}
+
+Json proposal_json(const ProposalRecord& p) {
+    Json axes = Json::array();
+    for (const ProposedAxis& a : p.axes)
+        axes.push_back({{"axis", vec3_json(a.axis)},
+                        {"offset", vec3_json(a.offset_mm)},
+                        {"order", a.order},
+                        {"shape_score", a.shape_score},
+                        {"far_score", a.far_score},
+                        {"color_score", a.color_score},
+                        {"approximate", a.approximate},
+                        {"texture_breaks", a.texture_breaks}});
+    return {{"axes", axes},
+            {"texture_breaks", p.texture_breaks},
+            {"nearest_rejected_shape", p.nearest_rejected_shape},
+            {"shape_floor", p.shape_floor},
+            {"by", p.by}};
+}
+
+}  // namespace
+
+const char* annotation_status_name(AnnotationStatus status) {
+    return kStatusNames[static_cast<int>(status)];
+}
+
+AnnotationStatus parse_annotation_status(const std::string& name, const std::string& source) {
+    for (int i = 0; i < 4; ++i)
+        if (name == kStatusNames[i]) return static_cast<AnnotationStatus>(i);
+    throw Error(source, "status '" + name + "' is none of proposed, accepted, rejected, edited");
+}
+
+SymmetryClass SymmetryAnnotation::symmetry_class() const {
+    ObjectInfo info;
+    info.symmetries_discrete = symmetries_discrete;
+    info.symmetries_continuous = symmetries_continuous;
+    return info.symmetry_class();
+}
+
+SymmetryAnnotation symmetry_annotation_from_json(const Json& json, const std::string& source,
+                                                 const std::string& expected_name) {
+    JsonReader reader(json, source, UnknownKeys::Error, "", "see annotations/schema.json");
     if (!json.is_object())
-        throw Error(path, "is " + describe_json_type(json) + ", expected an annotation object");
+        throw Error(source, "is " + describe_json_type(json) + ", expected an annotation object");
     SymmetryAnnotation a;
-    const std::string stem = std::filesystem::path(path).stem().string();
-    a.name = reader.string("name", stem);
-    if (a.name != stem)
-        throw Error(path, "names object '" + a.name + "' but the file is named for '" + stem + "'");
+    a.name = expected_name.empty() ? reader.string("name") : reader.string("name", expected_name);
+    if (!expected_name.empty() && a.name != expected_name)
+        throw Error(source, "names object '" + a.name + "' but the file is named for '" +
+                                expected_name + "'");
     a.note = reader.string("note", "");
     ObjectInfo info;
     read_symmetries(reader, &info);
-    reader.finish();
     // The schema is stricter than models_info.json: no identity among the discrete symmetries
     // (it would make an asymmetric object DS).
     for (size_t i = 0; i < info.symmetries_discrete.size(); ++i) {
         const RigidTransform& T = info.symmetries_discrete[i];
         if ((T.R - Mat3::Identity()).norm() < 1e-6 && T.t.norm() < 1e-6)
-            throw Error(path, "symmetries_discrete[" + std::to_string(i) +
-                                  "] is the identity; list only the other symmetries");
+            throw Error(source, "symmetries_discrete[" + std::to_string(i) +
+                                    "] is the identity; list only the other symmetries");
     }
     for (ContinuousSymmetry& s : info.symmetries_continuous) s.axis.normalize();
     a.symmetries_discrete = std::move(info.symmetries_discrete);
     a.symmetries_continuous = std::move(info.symmetries_continuous);
+    a.approximate = reader.boolean("approximate", false);
+    if (reader.has("status")) a.status = parse_annotation_status(reader.string("status"), source);
+    a.status_by = reader.string("status_by", "");
+    a.status_at = reader.string("status_at", "");
+    a.revision = reader.integer("revision", 0);
+    if (a.revision < 0) reader.fail("revision", "is negative");
+    if (reader.has("proposal")) a.proposal = read_proposal(reader.child("proposal"));
+    if (reader.has("class")) {
+        const std::string stated = reader.string("class");
+        SymmetryClass c = SymmetryClass::None;
+        try {
+            c = parse_symmetry_class(stated);
+        } catch (const Error& e) {
+            reader.fail("class", e.reason());
+        }
+        if (c != a.symmetry_class())
+            reader.fail("class", "says '" + stated + "' but the symmetries listed make it '" +
+                                     symmetry_class_name(a.symmetry_class()) + "'");
+    }
+    reader.finish();
     return a;
+}
+
+SymmetryAnnotation read_symmetry_annotation(const std::string& path) {
+    return symmetry_annotation_from_json(read_json(path), path,
+                                         std::filesystem::path(path).stem().string());
+}
+
+Json to_json(const SymmetryAnnotation& a) {
+    ObjectInfo info;
+    info.symmetries_discrete = a.symmetries_discrete;
+    info.symmetries_continuous = a.symmetries_continuous;
+    Json json = {{"name", a.name},
+                 {"class", symmetry_class_name(a.symmetry_class())},
+                 {"approximate", a.approximate},
+                 {"status", annotation_status_name(a.status)},
+                 {"revision", a.revision},
+                 {"symmetries_discrete", Json::array()},
+                 {"symmetries_continuous", Json::array()}};
+    symmetries_to_json(info, &json);
+    if (!a.note.empty()) json["note"] = a.note;
+    if (!a.status_by.empty()) json["status_by"] = a.status_by;
+    if (!a.status_at.empty()) json["status_at"] = a.status_at;
+    if (a.proposal) json["proposal"] = proposal_json(*a.proposal);
+    return json;
+}
+
+void write_symmetry_annotation(const std::string& path, const SymmetryAnnotation& annotation) {
+    write_file_atomic(path, to_json(annotation).dump(2) + "\n");
 }
 
 std::optional<SymmetryAnnotation> find_symmetry_annotation(const std::string& folder,
