@@ -87,6 +87,7 @@ void add_annotate_command(CLI::App& app, Action* action) {
     propose->add_option("--jobs", opt->jobs, "threads (default: all cores)");
     propose->add_option("--unit", opt->unit, "unit of a discovered tree's meshes: mm, cm or m");
     propose->callback([opt, action] { *action = [opt] { return propose_command(*opt); }; });
+    add_annotate_export_commands(annotate, action);
 }
 
 }  // namespace ov9d::cli

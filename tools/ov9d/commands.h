@@ -37,4 +37,7 @@ void add_vis_command(CLI::App& app, Action* action);
 // Registers the `ov9d annotate` group (tools/ov9d/annotate.cpp).
 void add_annotate_command(CLI::App& app, Action* action);
 
+// Registers `annotate export` and `annotate import` (tools/ov9d/annotate_export.cpp).
+void add_annotate_export_commands(CLI::App* annotate, Action* action);
+
 }  // namespace ov9d::cli

@@ -152,7 +152,14 @@ Json to_json(const SymmetryAnnotation& a) {
 }
 
 void write_symmetry_annotation(const std::string& path, const SymmetryAnnotation& annotation) {
-    write_file_atomic(path, to_json(annotation).dump(2) + "\n");
+    // One key per line, each value on its line: matrices stay readable rows, and a diff of two
+    // reviews shows which key changed.
+    const Json json = to_json(annotation);
+    std::string text = "{\n";
+    size_t i = 0;
+    for (const auto& [key, value] : json.items())
+        text += "  " + Json(key).dump() + ": " + value.dump() + (++i < json.size() ? ",\n" : "\n");
+    write_file_atomic(path, text + "}\n");
 }
 
 std::optional<SymmetryAnnotation> find_symmetry_annotation(const std::string& folder,

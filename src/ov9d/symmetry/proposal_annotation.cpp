@@ -1,6 +1,8 @@
 #include "ov9d/symmetry/proposal_annotation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace ov9d {
@@ -28,10 +30,14 @@ std::string describe(const SymmetryProposal& p) {
 }
 
 // Micrometres and 1e-9 of a unit axis are below any scan's precision; what rounding leaves
-// below them is noise in the file.
-Vec3 cleaned(const Vec3& v, double quantum) {
+// below them is noise in the file. Through decimal text, so the file prints the short number.
+Vec3 cleaned(const Vec3& v, int decimals) {
     Vec3 out;
-    for (int i = 0; i < 3; ++i) out[i] = std::round(v[i] / quantum) * quantum + 0.0;
+    for (int i = 0; i < 3; ++i) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.*f", decimals, v[i]);
+        out[i] = std::strtod(text, nullptr) + 0.0;  // + 0.0: no "-0"
+    }
     return out;
 }
 
@@ -42,11 +48,11 @@ SymmetryAnnotation annotation_from_proposal(const std::string& name, const Symme
     SymmetryAnnotation a;
     a.name = name;
     for (RigidTransform T : p.symmetries_discrete) {
-        T.t = cleaned(T.t, 1e-6);
+        T.t = cleaned(T.t, 6);
         a.symmetries_discrete.push_back(T);
     }
     for (const ContinuousSymmetry& s : p.symmetries_continuous)
-        a.symmetries_continuous.push_back({cleaned(s.axis, 1e-9), cleaned(s.offset, 1e-6)});
+        a.symmetries_continuous.push_back({cleaned(s.axis, 9), cleaned(s.offset, 6)});
     a.approximate = p.approximate;
     a.status = AnnotationStatus::Proposed;
     a.status_by = by;
@@ -54,7 +60,7 @@ SymmetryAnnotation annotation_from_proposal(const std::string& name, const Symme
     a.note = "proposed: " + describe(p);
     ProposalRecord record;
     for (const SymmetryAxisFinding& f : p.axes)
-        record.axes.push_back({cleaned(f.axis, 1e-9), cleaned(p.centroid_mm, 1e-6), f.order,
+        record.axes.push_back({cleaned(f.axis, 9), cleaned(p.centroid_mm, 6), f.order,
                                rounded(std::max(0.0, f.score.shape)), rounded(f.score.far),
                                rounded(f.score.color), f.approximate, f.texture_breaks});
     record.texture_breaks = p.texture_breaks;
