@@ -39,6 +39,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # Debian's BulletConfig.cmake holds broken relative include paths; pkg-config's are right.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # The library, one static target per stage (docs/conventions.md, "Stages"). A stage compiles
 # against an include folder that holds only itself and the stages it declares (symbolic links
@@ -94,9 +95,22 @@ add_library(ov9d_lib INTERFACE)
 target_link_libraries(ov9d_lib INTERFACE ${OV9D_STAGE_TARGETS} TBB::tbb)
 target_include_directories(ov9d_lib INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
+# The annotation review server (cpp-httplib is seen here only) with its pages built in.
+file(GLOB OV9D_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/annotate/pages/*)
+set(OV9D_PAGES_CPP ${CMAKE_BINARY_DIR}/generated/annotate_pages.cpp)
+add_custom_command(OUTPUT ${OV9D_PAGES_CPP}
+  COMMAND ${CMAKE_COMMAND} -DPAGES_DIR=${PROJECT_SOURCE_DIR}/tools/annotate/pages
+          -DOUT=${OV9D_PAGES_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/embed_pages.cmake
+  DEPENDS ${OV9D_PAGES} ${PROJECT_SOURCE_DIR}/cmake/embed_pages.cmake
+  COMMENT "Embedding the annotation pages" VERBATIM)
+file(GLOB OV9D_ANNOTATE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/annotate/*.cpp)
+add_library(ov9d_annotate_server STATIC ${OV9D_ANNOTATE_SOURCES} ${OV9D_PAGES_CPP})
+target_include_directories(ov9d_annotate_server PUBLIC ${PROJECT_SOURCE_DIR}/tools/annotate)
+target_link_libraries(ov9d_annotate_server PUBLIC ov9d_lib PRIVATE PkgConfig::HTTPLIB)
+
 file(GLOB OV9D_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/ov9d/*.cpp)
 add_executable(ov9d ${OV9D_CLI_SOURCES})
-target_link_libraries(ov9d PRIVATE ov9d_lib CLI11::CLI11)
+target_link_libraries(ov9d PRIVATE ov9d_lib ov9d_annotate_server CLI11::CLI11)
 add_subdirectory(tools/bench)  # renderer benchmarks; option OV9D_BENCH (ON) lives there
 
 if(OV9D_TESTS)
@@ -105,7 +119,8 @@ if(OV9D_TESTS)
   file(GLOB OV9D_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/*.cpp)
   add_executable(ov9d_tests ${OV9D_TEST_SOURCES})
   # qhull for the physics tests' own inside test, independent of the Bullet under test.
-  target_link_libraries(ov9d_tests PRIVATE ov9d_lib GTest::gtest GTest::gtest_main Qhull::qhull_r)
+  target_link_libraries(ov9d_tests PRIVATE ov9d_lib ov9d_annotate_server GTest::gtest
+                        GTest::gtest_main Qhull::qhull_r PkgConfig::HTTPLIB)
   target_include_directories(ov9d_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(ov9d_tests PRIVATE
     OV9D_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

@@ -53,7 +53,7 @@ int propose_command(const ProposeCommandOptions& opt) {
             std::printf("%s\n", o.detail.c_str());
         }
     }
-    std::printf("%d proposed, %d kept (reviewed), %d failed; files in %s\n",
+    std::printf("%d proposed, %d kept (reviewed or unreadable), %d failed; files in %s\n",
                 report.count(ProposeResult::Written), report.count(ProposeResult::Kept),
                 report.count(ProposeResult::Failed), opt.out.c_str());
     return report.count(ProposeResult::Failed) ? 1 : 0;
@@ -88,6 +88,7 @@ void add_annotate_command(CLI::App& app, Action* action) {
     propose->add_option("--unit", opt->unit, "unit of a discovered tree's meshes: mm, cm or m");
     propose->callback([opt, action] { *action = [opt] { return propose_command(*opt); }; });
     add_annotate_export_commands(annotate, action);
+    add_annotate_serve_command(annotate, action);
 }
 
 }  // namespace ov9d::cli

@@ -40,4 +40,7 @@ void add_annotate_command(CLI::App& app, Action* action);
 // Registers `annotate export` and `annotate import` (tools/ov9d/annotate_export.cpp).
 void add_annotate_export_commands(CLI::App* annotate, Action* action);
 
+// Registers `annotate serve` (tools/ov9d/annotate_serve.cpp).
+void add_annotate_serve_command(CLI::App* annotate, Action* action);
+
 }  // namespace ov9d::cli

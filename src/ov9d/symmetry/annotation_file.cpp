@@ -1,5 +1,7 @@
 #include "ov9d/symmetry/annotation_file.h"
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "ov9d/core/error.h"
@@ -13,6 +15,23 @@ namespace {
 
 constexpr const char* kStatusNames[] = {"proposed", "accepted", "rejected", "edited"};
 
+// An axis as the file has it when it is unit length to print precision, so that saving a file
+// again does not rewrite its axes; normalised when it is not ([0, 0, 2]).
+Vec3 unit_as_written(const Vec3& axis) {
+    return std::abs(axis.norm() - 1) < 1e-6 ? axis : Vec3(axis.normalized());
+}
+
+// ISO 8601 UTC as the writers stamp it: 2026-12-17T02:00:00Z.
+bool is_utc_timestamp(const std::string& s) {
+    static const char* pattern = "dddd-dd-ddTdd:dd:ddZ";
+    if (s.size() != 20) return false;
+    for (size_t i = 0; i < s.size(); ++i)
+        if (pattern[i] == 'd' ? !std::isdigit(static_cast<unsigned char>(s[i]))
+                              : s[i] != pattern[i])
+            return false;
+    return true;
+}
+
 Json vec3_json(const Vec3& v) {
     return Json::array({v.x(), v.y(), v.z()});
 }
@@ -23,7 +42,7 @@ ProposalRecord read_proposal(JsonReader reader) {
         ProposedAxis a;
         a.axis = axis.vec3("axis");
         if (!(a.axis.norm() > 0)) axis.fail("axis", "is zero");
-        a.axis.normalize();
+        a.axis = unit_as_written(a.axis);
         a.offset_mm = axis.vec3("offset");
         a.order = axis.integer("order");
         if (a.order != 0 && (a.order < 2 || a.order > 1000))
@@ -101,24 +120,25 @@ SymmetryAnnotation symmetry_annotation_from_json(const Json& json, const std::st
             throw Error(source, "symmetries_discrete[" + std::to_string(i) +
                                     "] is the identity; list only the other symmetries");
     }
-    for (ContinuousSymmetry& s : info.symmetries_continuous) s.axis.normalize();
+    for (ContinuousSymmetry& s : info.symmetries_continuous) s.axis = unit_as_written(s.axis);
     a.symmetries_discrete = std::move(info.symmetries_discrete);
     a.symmetries_continuous = std::move(info.symmetries_continuous);
     a.approximate = reader.boolean("approximate", false);
     if (reader.has("status")) a.status = parse_annotation_status(reader.string("status"), source);
     a.status_by = reader.string("status_by", "");
     a.status_at = reader.string("status_at", "");
+    if (!a.status_at.empty() && !is_utc_timestamp(a.status_at))
+        reader.fail("status_at",
+                    "is '" + a.status_at + "', expected ISO 8601 UTC like 2026-12-17T02:00:00Z");
     a.revision = reader.integer("revision", 0);
     if (a.revision < 0) reader.fail("revision", "is negative");
     if (reader.has("proposal")) a.proposal = read_proposal(reader.child("proposal"));
     if (reader.has("class")) {
         const std::string stated = reader.string("class");
-        SymmetryClass c = SymmetryClass::None;
-        try {
-            c = parse_symmetry_class(stated);
-        } catch (const Error& e) {
-            reader.fail("class", e.reason());
-        }
+        // The schema's names only (parse_symmetry_class also reads the paper's NS / DS / CS).
+        if (stated != "none" && stated != "discrete" && stated != "continuous")
+            reader.fail("class", "is '" + stated + "', expected none, discrete or continuous");
+        const SymmetryClass c = parse_symmetry_class(stated);
         if (c != a.symmetry_class())
             reader.fail("class", "says '" + stated + "' but the symmetries listed make it '" +
                                      symmetry_class_name(a.symmetry_class()) + "'");

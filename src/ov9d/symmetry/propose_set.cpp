@@ -83,7 +83,7 @@ std::string utc_timestamp_now() {
 }
 
 ProposeReport propose_annotations(const ObjectSet& set, const ProposeOptions& options) {
-    if (options.threads < 0) throw Error("--jobs", "must be positive");
+    if (options.threads < 0) throw Error("--jobs", "must be 0 (all cores) or more");
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)
         threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
