@@ -32,9 +32,7 @@ const char* result_name(ProposeResult r) {
 }
 
 int propose_command(const ProposeCommandOptions& opt) {
-    UnitRequest unit;
-    if (!opt.unit.empty()) unit = {unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
-    const ObjectSet set = open_object_set(opt.set, unit);
+    const ObjectSet set = open_set_option(opt.set, opt.unit);
     ProposeOptions options;
     options.out_dir = opt.out;
     options.by = std::string("ov9d ") + OV9D_VERSION + " annotate propose";

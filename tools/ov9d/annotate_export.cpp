@@ -20,9 +20,7 @@ struct ExportCommandOptions {
 int export_command(const ExportCommandOptions& opt) {
     if (opt.to.empty() == opt.cutoop.empty())
         throw Error("annotate export", "give exactly one of --to FILE and --cutoop FILE");
-    UnitRequest unit;
-    if (!opt.unit.empty()) unit = {unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
-    const ObjectSet set = open_object_set(opt.objects, unit);
+    const ObjectSet set = open_set_option(opt.objects, opt.unit);
     const ExportReport report = opt.to.empty() ? export_cutoop(opt.annotations, set, opt.cutoop)
                                                : export_models_info(opt.annotations, set, opt.to);
     for (const ExportEntry& e : report.objects) {

@@ -20,9 +20,8 @@ struct ServeCommandOptions {
 
 int serve_command(const ServeCommandOptions& opt) {
     annotate::ServerConfig config;
-    UnitRequest unit;
-    if (!opt.unit.empty()) unit = {unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
-    config.set = open_object_set(opt.set, unit);
+    config.set = open_set_option(opt.set, opt.unit);
+    const size_t objects = config.set.objects.size();
     config.annotations_dir = opt.annotations;
     config.host = opt.host;
     config.port = opt.port;
@@ -36,8 +35,8 @@ int serve_command(const ServeCommandOptions& opt) {
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
     annotate::AnnotationServer server(std::move(config));
     server.bind();
-    std::fprintf(stderr, "annotate serve: %zu objects, annotations in %s\n",
-                 open_object_set(opt.set, unit).objects.size(), opt.annotations.c_str());
+    std::fprintf(stderr, "annotate serve: %zu objects, annotations in %s\n", objects,
+                 opt.annotations.c_str());
     std::printf("serving %s/ (Ctrl-C stops)\n", server.origin().c_str());
     std::fflush(stdout);
     std::thread waiter([&server, signals] {

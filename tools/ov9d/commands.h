@@ -5,10 +5,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ov9d/mesh/object_set.h"
+
 namespace ov9d::cli {
 
 // A subcommand's action, run after parsing; returns the process exit code.
 using Action = std::function<int()>;
+
+// The object set at `path` (a manifest, its folder, or a tree), a tree's meshes in `unit`
+// ("mm", "cm", "m"; "" = each file's own) as the --unit option gives it.
+ObjectSet open_set_option(const std::string& path, const std::string& unit);
 
 // Registers `ov9d info` and stores its action in *action when it is the one chosen.
 void add_info_command(CLI::App& app, Action* action);

@@ -64,10 +64,15 @@ void print_object_table(const std::vector<ObjectSummary>& objects) {
     }
 }
 
+// --unit as a request ("" = not given).
+UnitRequest unit_option(const std::string& unit) {
+    if (unit.empty()) return {};
+    return {unit_scale_to_mm(unit), "--unit " + unit};
+}
+
 // Objects of a mesh file, manifest or tree; errors of single objects are reported and counted.
 int info_objects(const InfoOptions& opt) {
-    UnitRequest unit;
-    if (!opt.unit.empty()) unit = {unit_scale_to_mm(opt.unit), "--unit " + opt.unit};
+    UnitRequest unit = unit_option(opt.unit);
     ObjectSet set;
     if (fs::is_regular_file(opt.path) && is_mesh_file(opt.path)) {
         ObjectEntry entry;
@@ -193,6 +198,10 @@ void add_info_command(CLI::App& app, Action* action) {
             return info_objects(*opt);
         };
     });
+}
+
+ObjectSet open_set_option(const std::string& path, const std::string& unit) {
+    return open_object_set(path, unit_option(unit));
 }
 
 }  // namespace ov9d::cli

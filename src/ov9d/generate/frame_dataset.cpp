@@ -10,6 +10,7 @@
 #include "ov9d/core/log.h"
 #include "ov9d/core/stopwatch.h"
 #include "ov9d/generate/dataset_session.h"
+#include "ov9d/generate/studio_lighting.h"
 #include "ov9d/io/atomic_file.h"
 #include "ov9d/io/preview.h"
 #include "ov9d/mesh/load_mesh.h"
@@ -27,8 +28,6 @@ namespace fs = std::filesystem;
 
 constexpr double kDepthScale = 0.1;  // mm per depth PNG unit, BOP's and OO3D-9D's choice
 constexpr int kObjId = 1;
-// Constant environment radiance: a grey sky that fills the shadows the top light leaves.
-constexpr float kEnvironmentRadiance = 0.3f;
 // What an earlier ov9d left in a frame output before the dataset session's run.json.
 constexpr const char* kLegacyFrameMarker = ".ov9d-render-frame";
 
@@ -83,24 +82,6 @@ Camera frame_camera(int width, int height) {
         cam.height = height;
     }
     return cam;
-}
-
-// A square light of side = diag, 3·diag above the object centre (world +y), facing down.
-// Radiance: a small source of area A at height h gives E ≈ L·A/h² = L/9 on a face looking
-// up, and the grey environment gives E = π·L_env. A white Lambertian face reflects E/π, so
-// L = 9π(1 − L_env) makes rect + environment sum to about 1 (the square's exact form factor is
-// 3.6 % below the small-source value, close enough for "reasonably exposed").
-RectLight top_light(double diag_mm, const RigidTransform& cam_from_world) {
-    const Vec3 corner_world(-diag_mm / 2, 3 * diag_mm, -diag_mm / 2);
-    // x × z = −y: the emitting side faces down, towards the object.
-    const Vec3 edge_u_world = diag_mm * Vec3::UnitX(), edge_v_world = diag_mm * Vec3::UnitZ();
-    RectLight light;
-    light.corner = cam_from_world * corner_world;
-    light.edge_u = cam_from_world.rotate(edge_u_world);
-    light.edge_v = cam_from_world.rotate(edge_v_world);
-    const float radiance = float(9 * M_PI * (1 - kEnvironmentRadiance));
-    light.radiance = Rgb::Constant(radiance);
-    return light;
 }
 
 Json objects_entry(const FrameDatasetJob& job, const ObjectInfo& info) {
@@ -215,10 +196,11 @@ FrameDatasetReport render_frame_dataset(const FrameDatasetJob& job) {
     report.bvh_s = seconds_since(start);
 
     const Camera camera = place_camera(job, model.info.diagonal_mm());
-    const Environment environment(Rgb::Constant(kEnvironmentRadiance));
+    const Environment environment(Rgb::Constant(kStudioSkyRadiance));
     FrameSetup setup;
     setup.instances = {{&shape, camera.cam_from_world, false}};
-    setup.rect_lights = {top_light(model.info.diagonal_mm(), camera.cam_from_world)};
+    setup.rect_lights = {
+        studio_top_light(Vec3::Zero(), model.info.diagonal_mm(), camera.cam_from_world)};
     setup.environment = &environment;
     setup.background.kind = Background::Kind::Environment;
     RenderSettings settings;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "ov9d/core/error.h"
+#include "ov9d/generate/studio_lighting.h"
 #include "ov9d/render/frame_render.h"
 #include "ov9d/render/shape_bvh.h"
 #include "ov9d/scene/look_at.h"
@@ -21,7 +22,6 @@ namespace {
 
 constexpr const char* kWhat = "symmetry preview";
 // render frame's sky and path length, so a preview looks like the frames it stands for.
-constexpr float kEnvironmentRadiance = 0.3f;
 constexpr int kMaxDepth = 4;
 constexpr double kAxisHalfLengthDiameters = 0.6;
 constexpr int kDifferenceGain = 4;
@@ -42,19 +42,6 @@ Vec3 bbox_centre(const ObjectInfo& info) {
     return info.bbox_min_mm + info.bbox_size_mm / 2;
 }
 
-// frame_dataset.cpp's top_light, about the bbox centre: L = 9π(1 − L_env) makes the light and
-// the sky sum to about 1 on a white face looking up (the derivation is there).
-RectLight top_light(const Vec3& centre_world, double diag_mm,
-                    const RigidTransform& cam_from_world) {
-    const Vec3 corner_world = centre_world + Vec3(-diag_mm / 2, 3 * diag_mm, -diag_mm / 2);
-    RectLight light;  // x × z = −y: the emitting side faces down
-    light.corner = cam_from_world * corner_world;
-    light.edge_u = cam_from_world.rotate(diag_mm * Vec3::UnitX());
-    light.edge_v = cam_from_world.rotate(diag_mm * Vec3::UnitZ());
-    light.radiance = Rgb::Constant(float(9 * M_PI * (1 - kEnvironmentRadiance)));
-    return light;
-}
-
 struct RenderedView {
     Rgb8Image image;
     std::vector<std::uint8_t> visible;  // 1 where the object is the surface at the pixel centre
@@ -66,14 +53,14 @@ struct RenderedView {
 std::vector<RenderedView> render_views(const EmbreeDevice& device, const ShapeBvh& shape,
                                        const ObjectInfo& info, const std::vector<Camera>& cameras,
                                        const RigidTransform& world_from_model, int spp) {
-    const Environment environment(Rgb::Constant(kEnvironmentRadiance));
+    const Environment environment(Rgb::Constant(kStudioSkyRadiance));
     std::vector<RenderedView> views;
     for (size_t k = 0; k < cameras.size(); ++k) {
         const Camera& camera = cameras[k];
         FrameSetup setup;
         setup.instances = {{&shape, camera.cam_from_world * world_from_model, false}};
         setup.rect_lights = {
-            top_light(bbox_centre(info), info.diagonal_mm(), camera.cam_from_world)};
+            studio_top_light(bbox_centre(info), info.diagonal_mm(), camera.cam_from_world)};
         setup.environment = &environment;
         setup.background.kind = Background::Kind::Environment;
         RenderSettings settings;
