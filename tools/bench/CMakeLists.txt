@@ -12,7 +12,11 @@ target_link_libraries(ov9d_bench_common PUBLIC ov9d_lib CLI11::CLI11)
 target_compile_definitions(ov9d_bench_common PUBLIC OV9D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(name bench_gt bench_rgb bench_memory bench_frame bench_nocs_fit bench_eval bench_physics
-    bench_multi_frame)
+    bench_multi_frame bench_propose)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ov9d_bench_common)
 endforeach()
+
+# The proposal benchmark builds its meshes with the tests' procedural shapes.
+target_sources(bench_propose PRIVATE ${PROJECT_SOURCE_DIR}/tests/symmetry/procedural_meshes.cpp)
+target_include_directories(bench_propose PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -82,24 +82,29 @@ class AxisSearch {
         : scorer_(scorer), settings_(settings), proposal_(proposal) {}
 
     // Refines each seed that came near enough, tests it, and keeps it unless an axis already
-    // found is the same. Seeds run in parallel; their verdicts are kept in seed order.
+    // found is the same. Seeds run in parallel, a few at a time, and their verdicts are kept in
+    // seed order; once two continuous axes are found (every rotation holds) the rest are moot.
     void consider(const std::vector<Seed>& seeds, double step_rad) {
-        std::vector<AxisVerdict> verdicts(seeds.size());
-        std::vector<int> scored(seeds.size(), 0);
-        tbb::parallel_for(size_t(0), seeds.size(), [&](size_t i) {
-            const Seed& seed = seeds[i];
-            Vec3 axis = seed.axis;
-            if (seed.shape <= 2 * settings_.approximate_shape)
-                axis = refine_axis(scorer_, axis, seed.order, step_rad, &scored[i]);
-            axis = canonical_sign(snapped_to_model_axis(scorer_, axis, seed.order, settings_));
-            verdicts[i] = test_axis(scorer_, axis, settings_, &scored[i]);
-        });
-        for (size_t i = 0; i < seeds.size(); ++i) {
-            proposal_->rotations_scored += scored[i];
-            if (verdicts[i].holds)
-                keep(verdicts[i].finding);
-            else if (verdicts[i].best.shape < proposal_->nearest_rejected.shape)
-                proposal_->nearest_rejected = verdicts[i].best;
+        constexpr size_t kBatch = 4;
+        for (size_t first = 0; first < seeds.size() && !found_sphere(); first += kBatch) {
+            const size_t n = std::min(kBatch, seeds.size() - first);
+            std::vector<AxisVerdict> verdicts(n);
+            std::vector<int> scored(n, 0);
+            tbb::parallel_for(size_t(0), n, [&](size_t i) {
+                const Seed& seed = seeds[first + i];
+                Vec3 axis = seed.axis;
+                if (seed.shape <= 2 * settings_.approximate_shape)
+                    axis = refine_axis(scorer_, axis, seed.order, step_rad, &scored[i]);
+                axis = canonical_sign(snapped_to_model_axis(scorer_, axis, seed.order, settings_));
+                verdicts[i] = test_axis(scorer_, axis, settings_, &scored[i]);
+            });
+            for (size_t i = 0; i < n; ++i) {
+                proposal_->rotations_scored += scored[i];
+                if (verdicts[i].holds)
+                    keep(verdicts[i].finding);
+                else if (verdicts[i].best.shape < proposal_->nearest_rejected.shape)
+                    proposal_->nearest_rejected = verdicts[i].best;
+            }
         }
     }
 
@@ -160,7 +165,7 @@ std::vector<SymmetryAxisFinding> find_axes(const SymmetryScorer& scorer,
         // (and the orders of cubes and icosahedra are 2, 3, 4 and 5).
         search.consider(
             screen(scorer, candidates.sphere, {0, 2, 3, 5}, ScoreLevel::Coarse,
-                   3 * settings.approximate_shape, 6 * kDeg, 32, &proposal->rotations_scored),
+                   3 * settings.approximate_shape, 6 * kDeg, 12, &proposal->rotations_scored),
             3 * kDeg);
         return search.found();
     }
