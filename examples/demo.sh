@@ -4,7 +4,7 @@
 # verified with `ov9d check`, posed again from its depth and masks by the estimators (the PCA
 # baseline, and NOCS → Umeyama + RANSAC on the dataset's own NOCS maps, clean and corrupted:
 # σ 0.01 noise, 30% outliers), scored by `ov9d eval`, and drawn by `ov9d vis`. Prints the
-# table; then renders two multi-object scenes (objects settled by physics in a room) and checks
+# table; proposes the objects' symmetries; then renders two multi-object scenes (objects settled by physics in a room) and checks
 # them. Writes demo-out/ (datasets, predictions, reports, pictures).
 set -euo pipefail
 ov9d=${1:-build/ov9d}
@@ -19,6 +19,13 @@ echo
 echo
 
 mkdir -p "$out"
+# Symmetry proposals for the example objects (the machine's; a person reviews them with
+# `ov9d annotate serve`), beside the shipped, reviewed annotations/ they should agree with.
+rm -rf "$out/annotations_proposed"
+"$ov9d" annotate propose "$root/examples/objects" --out "$out/annotations_proposed"
+"$ov9d" annotate export "$root/annotations" --objects "$root/examples/objects" \
+    --cutoop "$out/cutoop_obj_meta.json"
+echo
 # --force: a demo run replaces the previous demo's dataset if the recipe changed.
 "$ov9d" render single --objects "$root/examples/objects" \
     --recipe "$root/scenes/oo3d9d_single.json" --annotations "$root/annotations" \
@@ -58,5 +65,7 @@ for method in pca oracle noisy; do
 done
 echo
 echo "reports: $out/report_{pca,oracle,noisy}/ (report.md, report.json, curves.png, instances.csv)"
+echo "symmetry proposals: $out/annotations_proposed/ (review them:"
+echo "    $ov9d annotate serve $root/examples/objects --annotations $out/annotations_proposed)"
 echo "pictures: $dataset/contact_sheet.png, $out/vis_pca/ (boxes: truth green, PCA blue),"
 echo "          $out/oo3d9d_multi/contact_sheet.png (multi-object scenes)"

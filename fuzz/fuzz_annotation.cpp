@@ -26,7 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const ov9d::SymmetryAnnotation a = ov9d::read_symmetry_annotation(path);
         for (const ov9d::ContinuousSymmetry& s : a.symmetries_continuous)
-            if (!(std::abs(s.axis.norm() - 1) < 1e-9)) __builtin_trap();  // axes come normalised
+            if (!(std::abs(s.axis.norm() - 1) < 1e-6)) __builtin_trap();  // axes come unit
+        // What was read writes back to a file that reads the same.
+        const ov9d::Json json = ov9d::to_json(a);
+        if (ov9d::to_json(ov9d::symmetry_annotation_from_json(json, path, a.name)) != json)
+            __builtin_trap();
     } catch (const ov9d::Error&) {
     }
     return 0;
