@@ -130,6 +130,14 @@ if(OV9D_TESTS)
   include(GoogleTest)
   gtest_discover_tests(ov9d_tests DISCOVERY_TIMEOUT 60)
   include(cmake/layering_tests.cmake)
+  # The review UI end to end in headless Chromium (tests/browser/review_test.mjs). Needs
+  # `PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci` at the root (make test runs it): the script's
+  # `import "playwright-core"` resolves from its own folder up to the root's node_modules/.
+  # Screenshots land in the build folder's artifacts/.
+  add_test(NAME browser.review
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/browser/review_test.mjs
+                   $<TARGET_FILE:ov9d> ${CMAKE_BINARY_DIR}/artifacts)
+  set_tests_properties(browser.review PROPERTIES TIMEOUT 300 LABELS browser)
 endif()
 
 if(OV9D_FUZZ)

@@ -7,7 +7,8 @@ CMAKE_FLAGS ?=
 APT_PACKAGES := cmake g++ make pkg-config \
     libembree-dev libassimp-dev libopenimageio-dev libopenexr-dev libeigen3-dev \
     nlohmann-json3-dev libtinygltf-dev libgtest-dev libtbb-dev libcli11-dev libqhull-dev \
-    libbullet-dev libnanoflann-dev libcpp-httplib-dev assimp-testmodels fonts-dejavu-core
+    libbullet-dev libnanoflann-dev libcpp-httplib-dev assimp-testmodels fonts-dejavu-core \
+    chromium nodejs
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -31,7 +32,12 @@ build: deps
 demo: build
 	./examples/demo.sh $(BUILD)/ov9d
 
-test: build
+# The browser tests' node packages (playwright-core, in node_modules/), as package-lock.json
+# pins them; it drives Debian's chromium and must never download a browser of its own.
+node_modules/.package-lock.json: package.json package-lock.json | deps
+	PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund
+
+test: build node_modules/.package-lock.json
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 clean:

@@ -12,6 +12,7 @@
 
 #include "object_catalog.h"
 #include "ov9d/core/error.h"
+#include "ov9d/io/bop_scene.h"
 #include "ov9d/mesh/load_mesh.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/symmetry/annotation_review.h"
@@ -57,6 +58,13 @@ std::string status_text(int status) {
             return "the request headers are too large";
     }
     return "error " + std::to_string(status);
+}
+
+void symmetries_to_json_of(const SymmetryAnnotation& a, Json* out) {
+    ObjectInfo info;
+    info.symmetries_discrete = a.symmetries_discrete;
+    info.symmetries_continuous = a.symmetries_continuous;
+    symmetries_to_json(info, out);
 }
 
 std::string etag(int revision) {
@@ -116,6 +124,10 @@ struct AnnotationServer::Impl {
 
 void AnnotationServer::Impl::install_guards() {
     http.set_payload_max_length(config.max_body_bytes);
+    // Debian's cpp-httplib serves with 8 threads, and an idle keep-alive connection holds one:
+    // two reviewers' browsers (6 connections each) would stall every request for seconds.
+    http.new_task_queue = [] { return new httplib::ThreadPool(32); };
+    http.set_keep_alive_timeout(1);
     http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
         int status = 400;
         std::string why;
@@ -251,7 +263,11 @@ void AnnotationServer::Impl::get_picture(const httplib::Request& req, httplib::R
     if (!std::filesystem::exists(path_of(name), ec))
         return send_error(res, 404, "no annotation for '" + name + "' yet");
     const SymmetryAnnotation a = read_symmetry_annotation(path_of(name));
-    const std::string key = name + "|" + std::to_string(a.revision) + "|" + picture;
+    // Keyed by what the pictures show (the symmetries), not the revision: an accept changes the
+    // status, not the pictures.
+    Json shown = Json::object();
+    symmetries_to_json_of(a, &shown);
+    const std::string key = name + "|" + shown.dump() + "|" + picture;
     {
         std::lock_guard<std::mutex> lock(png_mutex);
         if (auto it = pngs.find(key); it != pngs.end()) {

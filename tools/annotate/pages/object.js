@@ -82,11 +82,13 @@ async function save(review) {
     body: JSON.stringify(review),
   });
   const data = await response.json();
-  if (response.status === 409) return say("Not saved: " + data.error, true);
-  if (!response.ok) return say("Not saved: " + data.error, true);
-  current.annotation = data.annotation;
-  show(current);
+  if (!response.ok) {
+    say("Not saved: " + data.error, true);
+    return false;
+  }
+  await load();  // the checks follow the saved symmetries
   say(`Saved: ${data.annotation.status} (revision ${data.annotation.revision}).`, false);
+  return true;
 }
 
 function axisRow(axis, order, flip) {
@@ -131,15 +133,18 @@ function openEdit() {
   form.hidden = false;
 }
 
-function submitEdit() {
+async function submitEdit() {
   const axes = [...document.querySelectorAll(".axis-row")].map((row) => {
     const order = Number(row.querySelector(".order").value);
     const axis = {axis: ["x", "y", "z"].map((c) => Number(row.querySelector(".axis-" + c).value)), order};
     if (order === 0) axis.flip = row.querySelector(".flip").checked;
     return axis;
   });
-  document.getElementById("edit-form").hidden = true;
-  save({action: "edit", edit: {axes, approximate: document.getElementById("approximate").checked}});
+  if (axes.some((a) => !a.axis.every(Number.isFinite)))
+    return say("Not saved: every axis needs three numbers.", true);
+  // The form stays open until the save went through, so a refused edit is not lost.
+  if (await save({action: "edit", edit: {axes, approximate: document.getElementById("approximate").checked}}))
+    document.getElementById("edit-form").hidden = true;
 }
 
 function go(which) {
@@ -157,7 +162,9 @@ document.getElementById("next").addEventListener("click", () => go("next"));
 document.addEventListener("keydown", (e) => {
   const editing = !document.getElementById("edit-form").hidden;
   if (e.key === "Escape") return (document.getElementById("edit-form").hidden = true);
-  if (["INPUT", "SELECT"].includes(e.target.tagName) && !(editing && e.key === "s" && e.ctrlKey)) return;
+  // In a field, keys type; Ctrl+S saves the edit from anywhere.
+  if (editing && e.key === "s" && e.ctrlKey) { e.preventDefault(); submitEdit(); return; }
+  if (["INPUT", "SELECT"].includes(e.target.tagName)) return;
   if (editing) {
     if (e.key === "s") { e.preventDefault(); submitEdit(); }
     return;
