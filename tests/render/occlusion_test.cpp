@@ -38,11 +38,19 @@ TEST(Occlusion, ANearObjectHidingHalfOfAFarOneLeavesItHalfVisible) {
             const size_t p = gt.pixel(x, y);
             EXPECT_FALSE(far.visible[p] && near.visible[p]) << x << "," << y;
             // The far one is seen only right of the principal point, where the near one ends.
-            if (far.visible[p]) EXPECT_GE(x + 0.5, cam.cx()) << x;
-            if (far.amodal[p] && x + 0.5 < cam.cx()) EXPECT_TRUE(near.visible[p]) << x << "," << y;
+            if (far.visible[p]) {
+                EXPECT_GE(x + 0.5, cam.cx()) << x;
+            }
+            if (far.amodal[p] && x + 0.5 < cam.cx()) {
+                EXPECT_TRUE(near.visible[p]) << x << "," << y;
+            }
             // Depth is the near object's wherever it is the visible one.
-            if (near.visible[p]) EXPECT_NEAR(gt.depth_mm[p], 500.0, 1e-3);
-            if (far.visible[p]) EXPECT_NEAR(gt.depth_mm[p], 1000.0, 1e-3);
+            if (near.visible[p]) {
+                EXPECT_NEAR(gt.depth_mm[p], 500.0, 1e-3);
+            }
+            if (far.visible[p]) {
+                EXPECT_NEAR(gt.depth_mm[p], 1000.0, 1e-3);
+            }
         }
     // The amodal mask is whole: the far square's full projection, left half included.
     int amodal_left = 0;

@@ -40,8 +40,7 @@ const LoadedObject* ObjectLibrary::get(int index) {
         object->model.info.obj_id = index + 1;  // the set's order, whatever a scene draws
         object->model.info.name = entry.name;
         object->model.info.category = entry.category;
-        if (const auto annotation = find_symmetry_annotation(annotations_, entry.name))
-            apply_symmetry_annotation(*annotation, &object->model.info);
+        apply_reviewed_annotation_file(annotations_, entry.name, &object->model.info);
         object->shape = std::make_unique<ShapeBvh>(device_, object->model.mesh);
         loaded_[size_t(index)] = std::move(object);
     } catch (const Error& e) {

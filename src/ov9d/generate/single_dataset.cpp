@@ -111,8 +111,7 @@ Model load_object(const ObjectPlan& plan, const SingleDatasetJob& job) {
     model.info.obj_id = plan.obj_id;
     model.info.name = entry.name;
     model.info.category = entry.category;
-    if (const auto annotation = find_symmetry_annotation(job.annotations, entry.name))
-        apply_symmetry_annotation(*annotation, &model.info);
+    apply_reviewed_annotation_file(job.annotations, entry.name, &model.info);
     return model;
 }
 

@@ -26,25 +26,17 @@ ExportEntry exported_info(const std::string& annotations_dir, const ObjectEntry&
     info->obj_id = obj_id;
     info->name = object.name;
     info->category = object.category;
-    info->symmetries_discrete.clear();
+    info->symmetries_discrete.clear();  // none unless a person's verdict gives some
     info->symmetries_continuous.clear();
     ExportEntry entry;
     entry.name = object.name;
     entry.obj_id = obj_id;
     if (const auto a = find_symmetry_annotation(annotations_dir, object.name)) {
-        switch (a->status) {
-            case AnnotationStatus::Accepted:
-            case AnnotationStatus::Edited:
-                apply_symmetry_annotation(*a, info);
-                entry.state = ExportState::Exported;
-                break;
-            case AnnotationStatus::Rejected:
-                entry.state = ExportState::Rejected;
-                break;
-            case AnnotationStatus::Proposed:
-                entry.state = ExportState::Unreviewed;
-                break;
-        }
+        if (apply_reviewed_symmetries(*a, info, nullptr))
+            entry.state = ExportState::Exported;
+        else
+            entry.state = a->status == AnnotationStatus::Rejected ? ExportState::Rejected
+                                                                  : ExportState::Unreviewed;
     }
     entry.symmetry_class = info->symmetry_class();
     return entry;

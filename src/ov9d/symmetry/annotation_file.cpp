@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "ov9d/core/error.h"
+#include "ov9d/core/log.h"
 #include "ov9d/io/atomic_file.h"
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/io/json_fields.h"
@@ -194,6 +195,37 @@ std::optional<SymmetryAnnotation> find_symmetry_annotation(const std::string& fo
 void apply_symmetry_annotation(const SymmetryAnnotation& annotation, ObjectInfo* info) {
     info->symmetries_discrete = annotation.symmetries_discrete;
     info->symmetries_continuous = annotation.symmetries_continuous;
+}
+
+bool apply_reviewed_symmetries(const SymmetryAnnotation& annotation, ObjectInfo* info,
+                               std::string* unused) {
+    info->symmetries_discrete.clear();
+    info->symmetries_continuous.clear();
+    switch (annotation.status) {
+        case AnnotationStatus::Accepted:
+        case AnnotationStatus::Edited:
+            apply_symmetry_annotation(annotation, info);
+            if (unused) unused->clear();
+            return true;
+        case AnnotationStatus::Rejected:
+            if (unused) *unused = "rejected";
+            return false;
+        case AnnotationStatus::Proposed:
+            if (unused) *unused = "a proposal nobody has reviewed";
+            return false;
+    }
+    return false;
+}
+
+void apply_reviewed_annotation_file(const std::string& folder, const std::string& name,
+                                    ObjectInfo* info) {
+    const std::optional<SymmetryAnnotation> a = find_symmetry_annotation(folder, name);
+    if (!a) return;
+    std::string unused;
+    if (!apply_reviewed_symmetries(*a, info, &unused))
+        warn((std::filesystem::path(folder) / (name + ".json")).string(),
+             "symmetries not used: " + unused +
+                 " (review it with `ov9d annotate serve`); the object counts as asymmetric");
 }
 
 }  // namespace ov9d

@@ -81,4 +81,17 @@ std::optional<SymmetryAnnotation> find_symmetry_annotation(const std::string& fo
 // Copies the annotation's symmetries into `info`, replacing any it had.
 void apply_symmetry_annotation(const SymmetryAnnotation& annotation, ObjectInfo* info);
 
+// What datasets and exports use of an annotation: a person's verdict. Accepted and edited files
+// (and hand-written ones without a status) give their symmetries and return true; a rejected
+// or a still-proposed file gives none, returns false and says why in `*unused` ("rejected",
+// "a proposal nobody has reviewed"), for the caller's warning.
+bool apply_reviewed_symmetries(const SymmetryAnnotation& annotation, ObjectInfo* info,
+                               std::string* unused);
+
+// `<folder>/<name>.json`'s reviewed symmetries into `info` (none when the file is absent); warns
+// naming the file when it holds a rejected or unreviewed proposal. Throws as
+// read_symmetry_annotation does.
+void apply_reviewed_annotation_file(const std::string& folder, const std::string& name,
+                                    ObjectInfo* info);
+
 }  // namespace ov9d
