@@ -143,7 +143,8 @@ TEST_F(ServerTest, TwoSimultaneousSavesOfOneRevisionSaveOnce) {
         httplib::Client c("127.0.0.1", port_);
         auto r = c.Put("/api/objects/cylinder_001", {{"If-Match", "\"0\""}},
                        R"({"action": "accept", "by": ")" + who + R"("})", "application/json");
-        (r && r->status == 200 ? ok : conflict)++;
+        if (r && r->status == 200) ++ok;
+        if (r && r->status == 409) ++conflict;
     };
     std::thread a(save, "ana"), b(save, "bo");
     a.join();
@@ -197,7 +198,45 @@ TEST_F(ServerTest, RefusesTraversalOtherOriginsHostsAndMethods) {
     EXPECT_EQ(foreign_save->status, 403);
     EXPECT_EQ(read_symmetry_annotation(path("cylinder_001")).revision, 0);
     EXPECT_EQ(client_->Get("/api/objects", {{"Host", "evil.example"}})->status, 421);
+    // Decoded as httplib decodes them, %u escapes climb too.
+    EXPECT_EQ(client_->Get("/static/%u002e%u002e/x")->status, 400);
     EXPECT_EQ(client_->Delete("/api/objects/cylinder_001")->status, 405);
+}
+
+TEST_F(ServerTest, SavesFromThePageAsServedUnderLocalhost) {
+    const std::string localhost = "localhost:" + std::to_string(port_);
+    auto r = put("/api/objects/cylinder_001", R"({"action": "accept"})",
+                 {{"If-Match", "\"0\""}, {"Host", localhost}, {"Origin", "http://" + localhost}});
+    EXPECT_EQ(r->status, 200) << r->body;
+    // The page of another port, or the 127.0.0.1 page saving to localhost, is another origin.
+    auto other = put("/api/objects/cylinder_001", R"({"action": "reject"})",
+                     {{"If-Match", "\"1\""},
+                      {"Host", localhost},
+                      {"Origin", "http://127.0.0.1:" + std::to_string(port_)}});
+    EXPECT_EQ(other->status, 403);
+}
+
+TEST_F(ServerTest, BytesThatAreNotUtf8AreAnswerNotACrash) {
+    // A hand-written file whose note is Latin-1 ("café").
+    write_file_atomic(path("teapot_001"),
+                      std::string("{\"name\": \"teapot_001\", \"note\": \"caf\xe9\"}"));
+    auto one = client_->Get("/api/objects/teapot_001");
+    ASSERT_TRUE(one);
+    EXPECT_EQ(one->status, 500);  // the file does not parse: said, in valid JSON
+    EXPECT_NO_THROW(Json::parse(one->body));
+    auto index = client_->Get("/api/objects");
+    ASSERT_TRUE(index);
+    EXPECT_EQ(index->status, 200);
+    EXPECT_EQ(Json::parse(index->body)["counts"]["unreadable"], 1);
+    auto name = client_->Get("/api/objects/%FF");
+    ASSERT_TRUE(name);
+    EXPECT_EQ(name->status, 404);
+    EXPECT_NO_THROW(Json::parse(name->body));
+    auto body = put("/api/objects/cylinder_001", "{\"action\": \"accept\", \"by\": \"\xff\"}");
+    ASSERT_TRUE(body);
+    EXPECT_EQ(body->status, 400);
+    // Still serving.
+    EXPECT_EQ(client_->Get("/api/objects")->status, 200);
 }
 
 TEST_F(ServerTest, ServesItsPagesAndRenders) {
@@ -214,6 +253,38 @@ TEST_F(ServerTest, ServesItsPagesAndRenders) {
     EXPECT_EQ(views->body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_EQ(client_->Get("/api/objects/cylinder_001/checks/1/difference.png")->status, 200);
     EXPECT_EQ(client_->Get("/api/objects/cylinder_001/checks/2/rotated.png")->status, 404);
+}
+
+// More objects than the server keeps loaded (16): every picture still renders (ASan would see
+// a model freed under a request).
+TEST(ServerModelCache, ManyObjectsInTurn) {
+    TempDir dir;
+    ObjectSet set;
+    for (int i = 0; i < 18; ++i) {
+        const std::string name = "cylinder_" + std::to_string(100 + i);
+        set.objects.push_back(
+            {name, "cylinder", "cylinder.stl", kMeshes + "/cylinder.stl", {}, ""});
+        SymmetryAnnotation a;
+        a.name = name;
+        a.status = AnnotationStatus::Proposed;
+        write_symmetry_annotation(dir / (name + ".json"), a);
+    }
+    ServerConfig config;
+    config.port = 0;
+    config.set = set;
+    config.annotations_dir = dir.path();
+    config.previews = {24, 1, 1, 30, 2.0};
+    AnnotationServer server(config);
+    const int port = server.bind();
+    std::thread serving([&] { server.serve(); });
+    httplib::Client client("127.0.0.1", port);
+    for (const ObjectEntry& o : set.objects) {
+        auto r = client.Get(("/api/objects/" + o.name + "/views.png").c_str());
+        ASSERT_TRUE(r) << o.name;
+        EXPECT_EQ(r->status, 200) << o.name;
+    }
+    server.stop();
+    serving.join();
 }
 
 }  // namespace

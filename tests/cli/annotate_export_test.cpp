@@ -37,7 +37,7 @@ TEST(CliAnnotateExport, ShippedAnnotationsToModelsInfoAndCutoopAndBack) {
         run_ov9d("annotate import --cutoop " + dir + "/meta.json --out " + dir + "/back");
     ASSERT_EQ(im.exit_code, 0) << im.err;
     EXPECT_NE(im.out.find("can_001                  z-cylinder"), std::string::npos) << im.out;
-    EXPECT_NE(im.out.find("4 proposals imported, 0 kept (reviewed)"), std::string::npos) << im.out;
+    EXPECT_NE(im.out.find("4 proposals imported, 0 kept (reviewed or unreadable)"), std::string::npos) << im.out;
     const SymmetryAnnotation can = read_symmetry_annotation(dir + "/back/can_001.json");
     EXPECT_EQ(can.status, AnnotationStatus::Proposed);
     EXPECT_EQ(can.symmetry_class(), SymmetryClass::Continuous);

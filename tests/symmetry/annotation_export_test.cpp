@@ -112,6 +112,25 @@ TEST(AnnotationImport, LabelsBecomeProposalsAndReviewedFilesStay) {
     EXPECT_EQ(cylinder.symmetries_continuous.size(), 1u);
     EXPECT_EQ(cylinder.symmetries_discrete.size(), 1u);
     EXPECT_EQ(cylinder.status_by, "cutoop import");
+    // A name that would climb out of the folder or be absolute: refused, nothing written.
+    for (const char* hostile :
+         {R"({"../escape": {"any": true}})", R"({"/tmp/ov9d_abs": {"any": true}})"}) {
+        dir.write("hostile.json", hostile);
+        EXPECT_THROW(
+            import_cutoop(dir / "hostile.json", folder, "cutoop import", "2026-12-17T02:00:00Z"),
+            Error);
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "escape.json"));
+    EXPECT_FALSE(std::filesystem::exists("/tmp/ov9d_abs.json"));
+    // An unreadable file there is somebody's: kept and reported, the others still imported.
+    dir.write("annotations/broken_001.json", "{not json");
+    dir.write("two.json", R"({"broken_001": {"any": true}, "fresh_001": {"z": "half"}})");
+    const std::vector<ImportEntry> two =
+        import_cutoop(dir / "two.json", folder, "cutoop import", "2026-12-17T02:00:00Z");
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_FALSE(two[0].written);
+    EXPECT_EQ(two[0].detail.rfind("kept: unreadable", 0), 0u) << two[0].detail;
+    EXPECT_TRUE(two[1].written);
     // A label that is not one: an error naming the file and the object.
     dir.write("bad.json", R"({"mug_001": {"any": false, "x": "third"}})");
     try {

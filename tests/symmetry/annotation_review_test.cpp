@@ -66,6 +66,38 @@ TEST(AnnotationReview, AnEditOfAContinuousAxisWithAFlip) {
     EXPECT_LT((flip * Vec3(0, 0, 2) - Vec3(0, 0, 2)).norm(), 1e-12);
 }
 
+TEST(AnnotationReview, APerpendicularTwoFoldAxisIsTheContinuousAxisFlip) {
+    const SymmetryAnnotation e = review(
+        R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 0}, {"axis": [0, 1, 0], "order": 2}]}})");
+    ASSERT_EQ(e.symmetries_continuous.size(), 1u);
+    ASSERT_EQ(e.symmetries_discrete.size(), 1u);
+    EXPECT_NEAR(rotation_angle(e.symmetries_discrete[0].R), M_PI, 1e-12);
+}
+
+TEST(AnnotationReview, AnEditStartsFromTheCurrentSymmetriesAndKeepsTheirAxisPoint) {
+    // The can as edited before: continuous about z through (0, 0, 2) with a flip.
+    const SymmetryAnnotation edited = review(
+        R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 0, "flip": true}]}})");
+    const std::vector<ReviewAxis> axes = review_axes_of(edited);
+    ASSERT_EQ(axes.size(), 1u);
+    EXPECT_EQ(axes[0].order, 0);
+    EXPECT_TRUE(axes[0].flip);
+    // A square prism's group reads back as its 4-fold axis and its 2-fold ones.
+    const SymmetryAnnotation prism = review(
+        R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 4}, {"axis": [1, 0, 0], "order": 2}]}})");
+    const std::vector<ReviewAxis> prism_axes = review_axes_of(prism);
+    ASSERT_EQ(prism_axes.size(), 5u);  // z (4-fold), and four 2-fold axes in the xy plane
+    EXPECT_EQ(prism_axes[0].order, 4);
+    EXPECT_NEAR(std::abs(prism_axes[0].axis.z()), 1, 1e-9);
+    // Editing it again keeps the axes through (0, 0, 2), where the symmetries already pass.
+    const SymmetryAnnotation again = apply_review(
+        prism,
+        Json::parse(R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 2}]}})"),
+        "request", "2026-12-17T02:00:00Z");
+    ASSERT_EQ(again.symmetries_discrete.size(), 1u);
+    EXPECT_LT((again.symmetries_discrete[0] * Vec3(0, 0, 2) - Vec3(0, 0, 2)).norm(), 1e-9);
+}
+
 TEST(AnnotationReview, AnEditOfDiscreteAxesListsTheirGroup) {
     // A square prism: 4-fold about z and a flip about x generate the 8 rotations of D4.
     const SymmetryAnnotation e = review(
@@ -99,7 +131,11 @@ TEST(AnnotationReview, RefusesWhatIsNotAReview) {
     expect_refused(
         R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 5}, {"axis": [1, 0, 0], "order": 4}]}})",
         "not the axes of one finite group");
-    expect_refused(R"([1, 2])", "");
+    expect_refused(R"([1, 2])", "is an array, expected an object");
+    // Beside a continuous axis only its flip may stand.
+    expect_refused(
+        R"({"action": "edit", "edit": {"axes": [{"axis": [0, 0, 1], "order": 0}, {"axis": [1, 0, 0], "order": 4}]}})",
+        "a 4-fold axis beside a continuous one");
 }
 
 }  // namespace

@@ -108,6 +108,7 @@ TEST(CutoopLabel, ReadsStrictJson) {
     }
     try {
         cutoop_label_from_json(Json::parse(R"({"x": "third"})"), "meta.json", "mug_001");
+        ADD_FAILURE() << "accepted";
     } catch (const Error& e) {
         EXPECT_EQ(e.file(), "meta.json");
         EXPECT_NE(e.reason().find("'third', expected none, any, half or quarter"),

@@ -192,11 +192,18 @@ TEST(ProposeSet, SameBytesOnEveryRunAndThreadCount) {
     const std::string teapot = get_file(dir / "one/teapot_001.json");
     ASSERT_FALSE(box.empty());
     ASSERT_FALSE(teapot.empty());
-    // Again over its own files (still `proposed`, so replaced): the same bytes.
+    // Again over its own files (still `proposed`, so replaced): the same proposal, one revision
+    // on (a page that loaded the old one cannot accept the new one unseen).
     const ProposeReport again = propose_annotations(set, quick_options_for(dir / "one", 1));
     EXPECT_EQ(again.count(ProposeResult::Written), 2);
-    EXPECT_EQ(get_file(dir / "one/box_001.json"), box);
-    EXPECT_EQ(get_file(dir / "one/teapot_001.json"), teapot);
+    auto next_revision = [](std::string text) {
+        const std::string from = "\"revision\": 0,", to = "\"revision\": 1,";
+        const size_t at = text.find(from);
+        if (at != std::string::npos) text.replace(at, from.size(), to);
+        return text;
+    };
+    EXPECT_EQ(get_file(dir / "one/box_001.json"), next_revision(box));
+    EXPECT_EQ(get_file(dir / "one/teapot_001.json"), next_revision(teapot));
     // Two threads: the same bytes.
     propose_annotations(set, quick_options_for(dir / "two", 2));
     EXPECT_EQ(get_file(dir / "two/box_001.json"), box);

@@ -15,6 +15,7 @@
 #include "ov9d/io/bop_scene.h"
 #include "ov9d/mesh/load_mesh.h"
 #include "ov9d/render/embree_device.h"
+#include "ov9d/symmetry/annotation_lock.h"
 #include "ov9d/symmetry/annotation_review.h"
 #include "ov9d/symmetry/propose_set.h"
 #include "pages.h"
@@ -24,14 +25,20 @@
 namespace ov9d::annotate {
 namespace {
 
+// Text from files and requests may be any bytes: invalid UTF-8 becomes U+FFFD rather than an
+// exception (which, thrown while answering, would end the server).
+std::string dump(const Json& json) {
+    return json.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
 void send_error(httplib::Response& res, int status, const std::string& why) {
     res.status = status;
-    res.set_content(Json{{"error", why}}.dump() + "\n", "application/json");
+    res.set_content(dump(Json{{"error", why}}), "application/json");
 }
 
 void send_json(httplib::Response& res, const Json& json) {
     res.status = 200;
-    res.set_content(json.dump() + "\n", "application/json");
+    res.set_content(dump(json), "application/json");
 }
 
 bool send_page(httplib::Response& res, const std::string& name) {
@@ -101,16 +108,19 @@ struct AnnotationServer::Impl {
         const auto it = index_of.find(name);
         return it == index_of.end() ? nullptr : &config.set.objects[it->second];
     }
+    // Loaded outside the lock (a large scan takes seconds; other pictures need not wait).
     std::shared_ptr<const Model> model(const ObjectEntry& entry) {
-        std::lock_guard<std::mutex> lock(model_mutex);
-        auto& m = models[entry.name];
-        if (!m) {
-            if (models.size() > 16) models.clear();  // a reviewer moves on: keep memory bounded
-            m = std::make_shared<const Model>(load_model(entry.mesh_path, entry.unit_request()));
+        {
+            std::lock_guard<std::mutex> lock(model_mutex);
+            if (auto it = models.find(entry.name); it != models.end()) return it->second;
         }
-        return m;
+        auto loaded =
+            std::make_shared<const Model>(load_model(entry.mesh_path, entry.unit_request()));
+        std::lock_guard<std::mutex> lock(model_mutex);
+        if (models.size() >= 16) models.clear();  // a reviewer moves on: keep memory bounded
+        return models.emplace(entry.name, std::move(loaded)).first->second;
     }
-    std::string origin() const { return "http://" + config.host + ":" + std::to_string(port); }
+    std::string origin() const { return "http://" + host_port(config.host, port); }
 
     void install_guards();
     void install_pages();
@@ -118,8 +128,6 @@ struct AnnotationServer::Impl {
     void get_object(const httplib::Request& req, httplib::Response& res);
     void put_object(const httplib::Request& req, httplib::Response& res);
     void get_picture(const httplib::Request& req, httplib::Response& res);
-    std::string render_picture(const ObjectEntry& entry, const SymmetryAnnotation& a,
-                               const std::string& picture);
 };
 
 void AnnotationServer::Impl::install_guards() {
@@ -136,9 +144,10 @@ void AnnotationServer::Impl::install_guards() {
             why = "method " + req.method + " is not served";
         }
         if (why.empty()) why = refuse_target(req.target, &status);
-        if (why.empty())
-            why = refuse_host(req.get_header_value("Host"), config.host, port, &status);
-        if (why.empty()) why = refuse_origin(req.get_header_value("Origin"), origin(), &status);
+        if (why.empty()) why = refuse_target(req.path, &status);  // as decoded: %u escapes too
+        const std::string host = req.get_header_value("Host");
+        if (why.empty()) why = refuse_host(host, config.host, port, &status);
+        if (why.empty()) why = refuse_origin(req.get_header_value("Origin"), host, &status);
         if (why.empty())
             why = refuse_content_type(req.method, req.get_header_value("Content-Type"), &status);
         if (why.empty()) return httplib::Server::HandlerResponse::Unhandled;
@@ -150,12 +159,18 @@ void AnnotationServer::Impl::install_guards() {
     });
     http.set_exception_handler(
         [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+            // Nothing may leave this handler: httplib would terminate the process.
             try {
-                std::rethrow_exception(ep);
-            } catch (const Error& e) {
-                send_error(res, 500, e.what());
-            } catch (const std::exception& e) {
-                send_error(res, 500, e.what());
+                try {
+                    std::rethrow_exception(ep);
+                } catch (const Error& e) {
+                    send_error(res, 500, e.what());
+                } catch (const std::exception& e) {
+                    send_error(res, 500, e.what());
+                }
+            } catch (...) {
+                res.status = 500;
+                res.set_content("{\"error\": \"internal error\"}\n", "application/json");
             }
         });
 }
@@ -205,6 +220,10 @@ void AnnotationServer::Impl::get_object(const httplib::Request& req, httplib::Re
     const size_t i = index_of.at(name), n = config.set.objects.size();
     Json checks = Json::array();
     for (const SymmetryCheck& c : symmetry_checks(a)) checks.push_back(c.label);
+    Json axes = Json::array();  // what an edit starts from: the current symmetries
+    for (const ReviewAxis& r : review_axes_of(a))
+        axes.push_back(
+            {{"axis", {r.axis.x(), r.axis.y(), r.axis.z()}}, {"order", r.order}, {"flip", r.flip}});
     send_json(res, {{"annotation", to_json(a)},
                     {"category", entry->category},
                     {"mesh", entry->mesh},
@@ -212,7 +231,8 @@ void AnnotationServer::Impl::get_object(const httplib::Request& req, httplib::Re
                     {"total", n},
                     {"prev", config.set.objects[(i + n - 1) % n].name},
                     {"next", config.set.objects[(i + 1) % n].name},
-                    {"checks", checks}});
+                    {"checks", checks},
+                    {"axes", axes}});
     res.set_header("ETag", etag(a.revision));
 }
 
@@ -229,7 +249,10 @@ void AnnotationServer::Impl::put_object(const httplib::Request& req, httplib::Re
     } catch (const Error& e) {
         return send_error(res, 400, e.what());
     }
+    // Read, compare and write under the folder's lock: another server or `annotate propose`
+    // may write the same file.
     std::lock_guard<std::mutex> lock(save_mutex);
+    const AnnotationFolderLock folder_lock(config.annotations_dir);
     std::error_code ec;
     if (!std::filesystem::exists(path_of(name), ec))
         return send_error(res, 404, "no annotation for '" + name + "' to review");
@@ -263,11 +286,19 @@ void AnnotationServer::Impl::get_picture(const httplib::Request& req, httplib::R
     if (!std::filesystem::exists(path_of(name), ec))
         return send_error(res, 404, "no annotation for '" + name + "' yet");
     const SymmetryAnnotation a = read_symmetry_annotation(path_of(name));
+    // checks/<k>/rotated|difference: k is checked before anything is loaded or rendered.
+    size_t check = 0;
+    if (picture != "views") {
+        check = std::stoul(picture.substr(7, picture.find('/', 7) - 7));  // ≤ 3 digits
+        if (check >= symmetry_checks(a).size())
+            return send_error(res, 404,
+                              "no check " + std::to_string(check) + " for '" + name + "'");
+    }
     // Keyed by what the pictures show (the symmetries), not the revision: an accept changes the
     // status, not the pictures.
     Json shown = Json::object();
     symmetries_to_json_of(a, &shown);
-    const std::string key = name + "|" + shown.dump() + "|" + picture;
+    const std::string key = name + "|" + dump(shown) + "|" + picture;
     {
         std::lock_guard<std::mutex> lock(png_mutex);
         if (auto it = pngs.find(key); it != pngs.end()) {
@@ -275,33 +306,29 @@ void AnnotationServer::Impl::get_picture(const httplib::Request& req, httplib::R
             return;
         }
     }
-    std::string png = render_picture(*entry, a, picture);
-    if (png.empty()) return send_error(res, 404, "no such check for '" + name + "'");
-    res.set_content(png, "image/png");
-    std::lock_guard<std::mutex> lock(png_mutex);
-    if (pngs.size() > 256) pngs.clear();
-    pngs.emplace(key, std::move(png));
-}
-
-std::string AnnotationServer::Impl::render_picture(const ObjectEntry& entry,
-                                                   const SymmetryAnnotation& a,
-                                                   const std::string& picture) {
-    const std::shared_ptr<const Model> m = model(entry);
+    // Renders what was asked and its companion (a check's rotated views and their difference
+    // come from one comparison), and caches both.
+    const std::shared_ptr<const Model> m = model(*entry);
+    std::vector<std::pair<std::string, std::string>> rendered;
+    const std::string prefix = name + "|" + dump(shown) + "|";
     if (picture == "views") {
         std::vector<Rgb8Image> images;
         for (PreviewView& v : render_object_views(device, *m, drawn_axes(a), config.previews))
             images.push_back(std::move(v.image));
-        return encode_png(side_by_side(images));
+        rendered.emplace_back(prefix + picture, encode_png(side_by_side(images)));
+    } else {
+        const SymmetryComparison comparison = compare_symmetry(
+            device, *m, symmetry_checks(a)[check].model_from_model, config.previews);
+        const std::string base = prefix + "checks/" + std::to_string(check) + "/";
+        rendered.emplace_back(base + "rotated", encode_png(side_by_side(comparison.rotated)));
+        rendered.emplace_back(base + "difference", encode_png(side_by_side(comparison.difference)));
     }
-    // checks/<k>/rotated|difference
-    const size_t slash = picture.find('/', 7);
-    const size_t k = std::stoul(picture.substr(7, slash - 7));
-    const std::vector<SymmetryCheck> checks = symmetry_checks(a);
-    if (k >= checks.size()) return "";
-    const SymmetryComparison c =
-        compare_symmetry(device, *m, checks[k].model_from_model, config.previews);
-    return encode_png(
-        side_by_side(picture.substr(slash + 1) == "rotated" ? c.rotated : c.difference));
+    std::lock_guard<std::mutex> lock(png_mutex);
+    if (pngs.size() > 256) pngs.clear();
+    for (auto& [k, png] : rendered) {
+        if (k == key) res.set_content(png, "image/png");
+        pngs[k] = std::move(png);
+    }
 }
 
 AnnotationServer::AnnotationServer(ServerConfig config) : impl_(std::make_unique<Impl>()) {

@@ -25,6 +25,7 @@ std::string refuse_target(const std::string& raw_target, int* status) {
     if (t.find("%00") != std::string::npos || t.find('\0') != std::string::npos)
         return "the path holds a NUL";
     if (t.find("%2f") != std::string::npos) return "the path holds an encoded '/'";
+    if (t.find("%u") != std::string::npos) return "the path holds a %u escape";
     if (t.size() > 2048) {
         *status = 414;
         return "the request target is too long";
@@ -32,21 +33,28 @@ std::string refuse_target(const std::string& raw_target, int* status) {
     return "";
 }
 
-std::string refuse_origin(const std::string& origin, const std::string& served_origin,
-                          int* status) {
+std::string host_port(const std::string& host, int port) {
+    const bool ipv6 = host.find(':') != std::string::npos && host.front() != '[';
+    return (ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
+}
+
+std::string refuse_origin(const std::string& origin, const std::string& host, int* status) {
     *status = 403;
-    if (origin.empty() || origin == served_origin) return "";
-    return "requests from origin " + origin + " are refused (this server is " + served_origin + ")";
+    const std::string served = "http://" + lower(host);
+    if (origin.empty() || lower(origin) == served) return "";
+    return "requests from origin " + origin + " are refused (this page is " + served + ")";
 }
 
 std::string refuse_host(const std::string& host, const std::string& bound_host, int port,
                         int* status) {
     *status = 421;
-    const std::string p = ":" + std::to_string(port);
     const std::string h = lower(host);
-    if (h == lower(bound_host) + p || h == "localhost" + p || h == "127.0.0.1" + p ||
-        h == "[::1]" + p)
+    if (bound_host == "0.0.0.0" || bound_host == "::") {
+        if (!h.empty()) return "";
+    } else if (h == lower(host_port(bound_host, port)) || h == host_port("localhost", port) ||
+               h == host_port("127.0.0.1", port) || h == host_port("::1", port)) {
         return "";
+    }
     return "Host '" + host + "' is not this server";
 }
 
@@ -57,13 +65,6 @@ std::string refuse_content_type(const std::string& method, const std::string& co
     const std::string type = lower(content_type.substr(0, content_type.find(';')));
     if (type == "application/json") return "";
     return "a save must be application/json, not '" + content_type + "'";
-}
-
-bool is_object_name(const std::string& name) {
-    if (name.empty() || name.size() > 200 || name[0] == '.') return false;
-    return std::all_of(name.begin(), name.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-    });
 }
 
 }  // namespace ov9d::annotate

@@ -10,15 +10,17 @@ namespace ov9d::annotate {
 
 // "" if the request may pass, else why not; `status` gets the HTTP status to answer with.
 std::string refuse_target(const std::string& raw_target, int* status);
-// `origin` is the request's Origin header ("" when absent: same-origin GETs and tools send none).
-std::string refuse_origin(const std::string& origin, const std::string& served_origin, int* status);
-// `host` is the Host header; `port` the server's.
+// `origin` is the request's Origin header ("" when absent: same-origin GETs and tools send
+// none); it must be the page's own, http://<the Host the request was sent to>.
+std::string refuse_origin(const std::string& origin, const std::string& host, int* status);
+// `host` is the Host header; `port` the server's. Loopback names and the bound address pass;
+// bound to a wildcard address (0.0.0.0, ::), any name does (the Origin check still holds).
 std::string refuse_host(const std::string& host, const std::string& bound_host, int port,
                         int* status);
+
+// "127.0.0.1:8080", "[::1]:8080": an address and port as URLs and Host headers write them.
+std::string host_port(const std::string& host, int port);
 std::string refuse_content_type(const std::string& method, const std::string& content_type,
                                 int* status);
-
-// An object name as sets name them: letters, digits, '_', '-', '.', not starting with '.'.
-bool is_object_name(const std::string& name);
 
 }  // namespace ov9d::annotate

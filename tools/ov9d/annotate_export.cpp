@@ -51,7 +51,7 @@ int import_command(const ImportCommandOptions& opt) {
         std::printf("%-24s %s\n", e.name.c_str(), e.detail.c_str());
         written += e.written;
     }
-    std::printf("%d proposals imported, %d kept (reviewed); files in %s\n", written,
+    std::printf("%d proposals imported, %d kept (reviewed or unreadable); files in %s\n", written,
                 static_cast<int>(entries.size()) - written, opt.out.c_str());
     return 0;
 }

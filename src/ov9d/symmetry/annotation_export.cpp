@@ -9,6 +9,7 @@
 #include "ov9d/io/json_fields.h"
 #include "ov9d/io/json_reader.h"
 #include "ov9d/mesh/load_mesh.h"
+#include "ov9d/symmetry/annotation_lock.h"
 #include "ov9d/symmetry/cutoop_label.h"
 
 namespace ov9d {
@@ -155,15 +156,28 @@ std::vector<ImportEntry> import_cutoop(const std::string& cutoop_path, const std
     for (const auto& [name, label] : labels) {
         ImportEntry e;
         e.name = name;
+        if (!is_annotation_name(name))
+            throw Error(cutoop_path, "'" + name +
+                                         "' cannot name an annotation file (letters, digits, '_', "
+                                         "'-', '.'; no path)");
         const std::string path = annotation_path(out_dir, name);
+        const AnnotationFolderLock lock(out_dir);
+        int revision = 0;
         std::error_code ec;
         if (std::filesystem::exists(path, ec)) {
-            const SymmetryAnnotation existing = read_symmetry_annotation(path);
-            if (existing.status != AnnotationStatus::Proposed) {
-                e.detail = std::string("kept: status ") + annotation_status_name(existing.status);
-                entries.push_back(e);
-                continue;
+            try {
+                const SymmetryAnnotation existing = read_symmetry_annotation(path);
+                revision = existing.revision + 1;
+                if (existing.status != AnnotationStatus::Proposed)
+                    e.detail =
+                        std::string("kept: status ") + annotation_status_name(existing.status);
+            } catch (const Error& err) {
+                e.detail = std::string("kept: unreadable (") + err.what() + ")";
             }
+        }
+        if (!e.detail.empty()) {
+            entries.push_back(e);
+            continue;
         }
         SymmetryAnnotation a;
         a.name = name;
@@ -171,6 +185,7 @@ std::vector<ImportEntry> import_cutoop(const std::string& cutoop_path, const std
         a.status = AnnotationStatus::Proposed;
         a.status_by = by;
         a.status_at = at;
+        a.revision = revision;
         a.note = "imported from cutoop's SymLabel '" + label.name() + "'";
         write_symmetry_annotation(path, a);
         e.written = true;

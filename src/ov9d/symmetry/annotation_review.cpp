@@ -1,6 +1,9 @@
 #include "ov9d/symmetry/annotation_review.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/json_reader.h"
@@ -75,9 +78,21 @@ void symmetries_from_axes(const std::vector<ReviewAxis>& axes, const Vec3& offse
         return;
     }
     if (continuous_axes.size() == 1) {
-        const ReviewAxis& a = *continuous_axes[0];
-        continuous->push_back({a.axis.normalized(), offset_mm});
-        if (a.flip) discrete->push_back(about_offset(cleaned(flip_across(a.axis.normalized()))));
+        const Vec3 axis = continuous_axes[0]->axis.normalized();
+        bool flip = continuous_axes[0]->flip;
+        // A 2-fold axis across the continuous one is its flip; any other n-fold axis beside a
+        // continuous one would make every rotation hold, or is a mistake: say so.
+        for (const ReviewAxis& a : axes) {
+            if (a.order == 0) continue;
+            if (a.order == 2 && std::abs(a.axis.normalized().dot(axis)) < std::sin(M_PI / 180))
+                flip = true;
+            else
+                throw Error(source, "a " + std::to_string(a.order) +
+                                        "-fold axis beside a continuous one: only a 2-fold axis "
+                                        "perpendicular to it (its flip) can stand there");
+        }
+        continuous->push_back({axis, offset_mm});
+        if (flip) discrete->push_back(about_offset(cleaned(flip_across(axis))));
         return;
     }
     const std::vector<Mat3> group = rotation_group(generators, 0.02, kMaxGroup + 1);
@@ -85,6 +100,52 @@ void symmetries_from_axes(const std::vector<ReviewAxis>& axes, const Vec3& offse
         throw Error(source, "these axes generate more than " + std::to_string(kMaxGroup) +
                                 " rotations: they are not the axes of one finite group");
     for (size_t i = 1; i < group.size(); ++i) discrete->push_back(about_offset(cleaned(group[i])));
+}
+
+std::vector<ReviewAxis> review_axes_of(const SymmetryAnnotation& a) {
+    std::vector<ReviewAxis> axes;
+    if (a.symmetries_continuous.size() >= 2) {
+        axes.push_back({Vec3::UnitZ(), 0, false});
+        axes.push_back({Vec3::UnitX(), 0, false});
+        return axes;
+    }
+    if (a.symmetries_continuous.size() == 1) {
+        axes.push_back(
+            {a.symmetries_continuous[0].axis.normalized(), 0, !a.symmetries_discrete.empty()});
+        return axes;
+    }
+    // Each discrete axis with its smallest turn: 2π / order.
+    for (const RigidTransform& T : a.symmetries_discrete) {
+        const Eigen::AngleAxisd aa(T.R);
+        if (aa.angle() < 1e-6) continue;
+        const int order = static_cast<int>(std::lround(2 * M_PI / aa.angle()));
+        bool known = false;
+        for (ReviewAxis& r : axes)
+            if (std::abs(r.axis.dot(aa.axis())) > std::cos(M_PI / 180)) {
+                r.order = std::max(r.order, order);
+                known = true;
+            }
+        if (!known) axes.push_back({aa.axis(), order, false});
+    }
+    std::stable_sort(axes.begin(), axes.end(),
+                     [](const ReviewAxis& x, const ReviewAxis& y) { return x.order > y.order; });
+    return axes;
+}
+
+// Where an edit's axes pass: through the current symmetries' axis point, or the proposer's
+// centroid, or the origin.
+static Vec3 edit_offset(const SymmetryAnnotation& current) {
+    if (!current.symmetries_continuous.empty()) return current.symmetries_continuous[0].offset;
+    if (!current.symmetries_discrete.empty()) {
+        // The fixed point of p ↦ R p + t nearest the origin.
+        const RigidTransform& T = current.symmetries_discrete[0];
+        const Eigen::AngleAxisd aa(T.R);
+        const Mat3 A = Mat3::Identity() - T.R + aa.axis() * aa.axis().transpose();
+        return A.colPivHouseholderQr().solve(T.t);
+    }
+    if (current.proposal && !current.proposal->axes.empty())
+        return current.proposal->axes[0].offset_mm;
+    return Vec3::Zero();
 }
 
 SymmetryAnnotation apply_review(const SymmetryAnnotation& current, const Json& body,
@@ -106,11 +167,7 @@ SymmetryAnnotation apply_review(const SymmetryAnnotation& current, const Json& b
         if (!reader.has("edit")) reader.fail("edit", "is missing: an edit gives the axes");
         const std::vector<ReviewAxis> axes = read_axes(edit);
         next.approximate = edit.boolean("approximate", false);
-        // The axes pass through the surface's centroid the proposer found, else the origin.
-        const Vec3 offset = current.proposal && !current.proposal->axes.empty()
-                                ? current.proposal->axes[0].offset_mm
-                                : Vec3::Zero();
-        symmetries_from_axes(axes, offset, source, &next.symmetries_discrete,
+        symmetries_from_axes(axes, edit_offset(current), source, &next.symmetries_discrete,
                              &next.symmetries_continuous);
         next.status = AnnotationStatus::Edited;
     } else {

@@ -22,13 +22,18 @@ struct ReviewAxis {
     bool flip = false;
 };
 
-// BOP's lists for axes through `offset_mm`: one continuous axis (with a flip across it if asked),
-// every rotation for two or more continuous axes, else the group the n-fold axes generate.
-// Throws ov9d::Error (naming `source`) on a zero axis, an order outside 2…12, or axes that do
-// not close into a finite group.
+// BOP's lists for axes through `offset_mm`: one continuous axis (with a flip across it if asked,
+// or if a 2-fold axis perpendicular to it is given), every rotation for two or more continuous
+// axes, else the group the n-fold axes generate. Throws ov9d::Error (naming `source`) on a zero
+// axis, an order outside 2…12, an n-fold axis beside a continuous one that is not such a flip,
+// or axes that do not close into a finite group.
 void symmetries_from_axes(const std::vector<ReviewAxis>& axes, const Vec3& offset_mm,
                           const std::string& source, std::vector<RigidTransform>* discrete,
                           std::vector<ContinuousSymmetry>* continuous);
+
+// The axes an edit form starts from: the annotation's current symmetries as symmetries_from_axes
+// takes them (a continuous axis with its flip, or each discrete axis with its highest order).
+std::vector<ReviewAxis> review_axes_of(const SymmetryAnnotation& a);
 
 // The annotation after the review in `body` (parsed JSON) by `body.by` at `at`: status,
 // symmetries (edit), revision + 1. Throws ov9d::Error (naming `source`, e.g. the request) on a

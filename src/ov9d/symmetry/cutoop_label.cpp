@@ -152,21 +152,23 @@ CutoopSymLabel cutoop_label_of(const ObjectInfo& info, std::string* lost) {
         if (continuous_axes == 1)
             for (int a = 0; a < 3; ++a)
                 if (label.about(a) == AxisSymmetry::Quarter) label.about(a) = AxisSymmetry::Half;
-        // Whatever the label's group does not hold of the object's discrete symmetries is lost.
-        if (continuous_axes == 0) {
-            const std::vector<Mat3> kept = discrete_rotations(label);
-            int not_kept = 0;
-            for (const RigidTransform& T : info.symmetries_discrete) {
-                bool in = false;
-                for (const Mat3& R : kept)
-                    in = in || rotation_angle(R.transpose() * T.R) < 3 * kDeg;
-                not_kept += !in;
-            }
-            if (not_kept)
-                note(std::to_string(not_kept) + " of " +
-                     std::to_string(info.symmetries_discrete.size()) +
-                     " discrete symmetries are not 90° or 180° turns about a model axis");
+    }
+    // Whatever the label's rotations do not hold of the object's discrete symmetries is lost
+    // (a turn about another axis, or about an axis beside the origin).
+    if (!label.any) {
+        ObjectInfo said;
+        said.diameter_mm = info.diameter_mm;
+        bop_symmetries_of(label, &said.symmetries_discrete, &said.symmetries_continuous);
+        int not_kept = 0;
+        for (const RigidTransform& T : info.symmetries_discrete) {
+            const bool at_origin = T.t.norm() < offset_tolerance;
+            not_kept += !(at_origin && is_symmetry(said, T.R));
         }
+        if (not_kept)
+            note(std::to_string(not_kept) + " of " +
+                 std::to_string(info.symmetries_discrete.size()) +
+                 " discrete symmetries are not among the label's (90° and 180° turns about a "
+                 "model axis through the origin)");
     }
     if (lost) *lost = missing;
     return label;

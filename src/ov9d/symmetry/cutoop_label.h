@@ -32,9 +32,10 @@ CutoopSymLabel cutoop_label_from_json(const Json& json, const std::string& sourc
                                       const std::string& context);
 Json to_json(const CutoopSymLabel& label);
 
-// The largest label whose rotations are all symmetries of `info` (axes within 1° of a model
-// axis, through the origin within 1% of the diameter). What the label cannot say (an axis off
-// the model axes, a 3-fold axis, an offset axis) is described in `*lost`, "" if nothing.
+// The largest label whose rotations are all symmetries of `info` (continuous axes within 1° of
+// a model axis, turns matched within 3°, through the origin within 1% of the diameter). What the
+// label cannot say (an axis off the model axes, a 3-fold axis, an offset axis) is described in
+// `*lost`, "" if nothing.
 CutoopSymLabel cutoop_label_of(const ObjectInfo& info, std::string* lost);
 
 // The label's symmetries in BOP's form, about the model origin, as cutoop's rots_of_sym

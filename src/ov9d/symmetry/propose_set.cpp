@@ -16,17 +16,22 @@
 #include "ov9d/io/atomic_file.h"
 #include "ov9d/mesh/load_mesh.h"
 #include "ov9d/symmetry/annotation_file.h"
+#include "ov9d/symmetry/annotation_lock.h"
 #include "ov9d/symmetry/proposal_annotation.h"
 
 namespace ov9d {
 namespace {
 
-// Why the file at `path` must not be replaced, or "" if it may (absent, or still `proposed`).
-std::string reason_to_keep(const std::string& path) {
+// Why the file at `path` must not be replaced, or "" if it may (absent, or still `proposed`);
+// `*revision` gets the revision a replacement continues from (the old one + 1, so a page that
+// loaded the old proposal cannot accept the new one unseen).
+std::string reason_to_keep(const std::string& path, int* revision) {
+    *revision = 0;
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return "";
     try {
         const SymmetryAnnotation existing = read_symmetry_annotation(path);
+        *revision = existing.revision + 1;
         if (existing.status == AnnotationStatus::Proposed) return "";
         return std::string("status ") + annotation_status_name(existing.status) +
                (existing.status_by.empty() ? "" : " by " + existing.status_by);
@@ -42,24 +47,43 @@ ProposeOutcome propose_one(const ObjectEntry& entry, const ProposeOptions& optio
     out.name = entry.name;
     const std::string path =
         (std::filesystem::path(options.out_dir) / (entry.name + ".json")).string();
-    if (std::string why = reason_to_keep(path); !why.empty()) {
+    int revision = 0;
+    if (std::string why = reason_to_keep(path, &revision); !why.empty()) {
         out.result = ProposeResult::Kept;
         out.detail = why;
         return out;
     }
     const SteadyClock::time_point start = SteadyClock::now();
     try {
+        if (!is_annotation_name(entry.name))
+            throw Error(entry.mesh_path, "object name '" + entry.name +
+                                             "' cannot name an annotation file (letters, digits, "
+                                             "'_', '-', '.')");
         const Model model = load_model(entry.mesh_path, entry.unit_request());
         out.proposal = propose_symmetries(model.mesh, model.info.diameter_mm,
                                           hash_keys({string_key(entry.name)}), options.settings);
-        write_symmetry_annotation(
-            path, annotation_from_proposal(entry.name, out.proposal, options.by, at));
+        SymmetryAnnotation a = annotation_from_proposal(entry.name, out.proposal, options.by, at);
+        // Proposing took a while: a review may have been saved meanwhile. Decide again, under
+        // the folder's lock, right before writing.
+        const AnnotationFolderLock lock(options.out_dir);
+        if (std::string why = reason_to_keep(path, &revision); !why.empty()) {
+            out.result = ProposeResult::Kept;
+            out.detail = why;
+            return out;
+        }
+        a.revision = revision;
+        write_symmetry_annotation(path, a);
         out.result = ProposeResult::Written;
     } catch (const Error& e) {
         out.result = ProposeResult::Failed;
         out.detail = e.what();
         warn(entry.mesh_path,
              std::string("no symmetry proposal for ") + entry.name + ": " + e.reason());
+    } catch (const std::exception& e) {  // a library's own failure: this object only
+        out.result = ProposeResult::Failed;
+        out.detail = e.what();
+        warn(entry.mesh_path,
+             std::string("no symmetry proposal for ") + entry.name + ": " + e.what());
     }
     out.seconds = seconds_since(start);
     return out;

@@ -124,12 +124,11 @@ function openEdit() {
   const form = document.getElementById("edit-form");
   const axes = document.getElementById("axes");
   axes.replaceChildren();
-  const a = current.annotation;
-  const proposed = a.proposal ? a.proposal.axes.filter((x) => x.order !== 2 || !a.proposal.axes.some((y) => y.order === 0)) : [];
-  const hasFlip = a.proposal && a.proposal.axes.some((x) => x.order === 2) && a.proposal.axes.some((x) => x.order === 0);
-  for (const ax of proposed) axes.append(axisRow(ax.axis, ax.order, ax.order === 0 && hasFlip));
-  if (!proposed.length) axes.append(axisRow([0, 0, 1], 0, false));
-  document.getElementById("approximate").checked = !!a.approximate;
+  // The current symmetries (the server's reading of them), not the original proposal, so a
+  // second edit starts from the first.
+  for (const ax of current.axes) axes.append(axisRow(ax.axis, ax.order, ax.flip));
+  if (!current.axes.length) axes.append(axisRow([0, 0, 1], 0, false));
+  document.getElementById("approximate").checked = !!current.annotation.approximate;
   form.hidden = false;
 }
 
