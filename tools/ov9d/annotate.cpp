@@ -63,6 +63,13 @@ void add_annotate_command(CLI::App& app, Action* action) {
     CLI::App* annotate = app.add_subcommand(
         "annotate", "Symmetry annotation: the machine proposes, a person confirms.");
     annotate->require_subcommand(1);
+    annotate->footer(
+        "\nExamples:\n"
+        "  ov9d annotate propose examples/objects --out /tmp/annotations\n"
+        "  ov9d annotate serve examples/objects --annotations /tmp/annotations   (then open "
+        "http://127.0.0.1:8080/)\n"
+        "  ov9d annotate export /tmp/annotations --objects examples/objects --to models_info.json\n"
+        "  ov9d annotate import --cutoop obj_meta.json --out /tmp/annotations");
 
     auto opt = std::make_shared<ProposeCommandOptions>();
     CLI::App* propose = annotate->add_subcommand(
