@@ -69,8 +69,7 @@ std::string status_text(int status) {
 
 void symmetries_to_json_of(const SymmetryAnnotation& a, Json* out) {
     ObjectInfo info;
-    info.symmetries_discrete = a.symmetries_discrete;
-    info.symmetries_continuous = a.symmetries_continuous;
+    apply_symmetry_annotation(a, &info);
     symmetries_to_json(info, out);
 }
 

@@ -95,8 +95,7 @@ AnnotationStatus parse_annotation_status(const std::string& name, const std::str
 
 SymmetryClass SymmetryAnnotation::symmetry_class() const {
     ObjectInfo info;
-    info.symmetries_discrete = symmetries_discrete;
-    info.symmetries_continuous = symmetries_continuous;
+    apply_symmetry_annotation(*this, &info);
     return info.symmetry_class();
 }
 
@@ -155,8 +154,7 @@ SymmetryAnnotation read_symmetry_annotation(const std::string& path) {
 
 Json to_json(const SymmetryAnnotation& a) {
     ObjectInfo info;
-    info.symmetries_discrete = a.symmetries_discrete;
-    info.symmetries_continuous = a.symmetries_continuous;
+    apply_symmetry_annotation(a, &info);
     Json json = {{"name", a.name},
                  {"class", symmetry_class_name(a.symmetry_class())},
                  {"approximate", a.approximate},
