@@ -40,6 +40,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # Debian's BulletConfig.cmake holds broken relative include paths; pkg-config's are right.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 
 # The library, one static target per stage (docs/conventions.md, "Stages"). A stage compiles
 # against an include folder that holds only itself and the stages it declares (symbolic links
@@ -87,6 +88,7 @@ ov9d_stage(generate DEPENDS core io mesh symmetry scene physics render PRIVATE_L
 ov9d_stage(check DEPENDS core io mesh PRIVATE_LIBS TBB::tbb)
 ov9d_stage(estimate DEPENDS core io PRIVATE_LIBS TBB::tbb)
 ov9d_stage(eval DEPENDS core io PRIVATE_LIBS TBB::tbb)
+ov9d_stage(shard DEPENDS core io mesh check PRIVATE_LIBS TBB::tbb PkgConfig::LIBARCHIVE)
 
 # Everything, for the command line, the tests, the benchmarks and the fuzzers.
 get_property(OV9D_STAGES GLOBAL PROPERTY OV9D_STAGES)

@@ -40,6 +40,12 @@ void add_eval_command(CLI::App& app, Action* action);
 // Registers `ov9d vis` (tools/ov9d/vis.cpp).
 void add_vis_command(CLI::App& app, Action* action);
 
+// Registers `ov9d split` (tools/ov9d/split.cpp).
+void add_split_command(CLI::App& app, Action* action);
+
+// Registers `ov9d shard` (tools/ov9d/shard.cpp).
+void add_shard_command(CLI::App& app, Action* action);
+
 // Registers the `ov9d annotate` group (tools/ov9d/annotate.cpp).
 void add_annotate_command(CLI::App& app, Action* action);
 

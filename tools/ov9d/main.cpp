@@ -26,7 +26,9 @@ const char* kDescription =
     "  ov9d estimate --dataset /tmp/oo3d9d_single --method nocs --nocs gt --out pred.json\n"
     "  ov9d eval --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/report\n"
     "  ov9d vis --dataset /tmp/oo3d9d_single --pred pred.json --out /tmp/vis\n"
-    "  ov9d annotate propose examples/objects --out /tmp/annotations   symmetry proposals\n";
+    "  ov9d annotate propose examples/objects --out /tmp/annotations   symmetry proposals\n"
+    "  ov9d split --dataset /tmp/oo3d9d_single --out /tmp/splits.json  OV9D's test splits\n"
+    "  ov9d shard --dataset /tmp/oo3d9d_single --out /tmp/shards       WebDataset shards\n";
 
 }  // namespace
 
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
     ov9d::cli::add_estimate_command(app, &action);
     ov9d::cli::add_eval_command(app, &action);
     ov9d::cli::add_vis_command(app, &action);
+    ov9d::cli::add_split_command(app, &action);
+    ov9d::cli::add_shard_command(app, &action);
     ov9d::cli::add_annotate_command(app, &action);
 
     try {

@@ -51,6 +51,10 @@ enum class RngPurpose : std::uint64_t {
     SceneLights = 11,    // the ceiling panel and the point light
     Placement = 12,      // each slot's initial pose, per placement attempt
     Capture = 13,        // each capture's camera, per attempt
+    // Training shards and splits (shard/).
+    ShardOrder = 14,      // the order of scenes and of images within a shuffle window
+    SplitInstances = 15,  // which instances of a known category are held out, per category
+    SplitViews = 16,      // which views of a known instance are held out, per instance
 };
 
 // A small stream generator (PCG32 output on a 64-bit LCG state) seeded from a key hash.

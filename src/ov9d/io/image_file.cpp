@@ -59,70 +59,63 @@ void check_png_complete(const std::string& bytes, const std::string& path,
 }  // namespace
 
 template <typename T>
-void write_image_file(const std::string& path, const Image<T>& image, const char* format,
-                      const std::string& compression, const std::string& what) {
+std::string encode_image(const Image<T>& image, const char* format, const std::string& compression,
+                         const std::string& what, const std::string& source) {
     const OIIO::TypeDesc type = OIIO::BaseTypeFromC<T>::value;
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
         image.pixels.size() != size_t(image.width) * image.height * image.channels)
-        throw Error(path, "cannot write " + what + ": the image is " + std::to_string(image.width) +
-                              "×" + std::to_string(image.height) + "×" +
-                              std::to_string(image.channels) + " with " +
-                              std::to_string(image.pixels.size()) + " values");
+        throw Error(source, "cannot write " + what + ": the image is " +
+                                std::to_string(image.width) + "×" + std::to_string(image.height) +
+                                "×" + std::to_string(image.channels) + " with " +
+                                std::to_string(image.pixels.size()) + " values");
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(format);
-    if (!out) throw Error(path, "cannot write " + what + ": " + one_line(OIIO::geterror()));
+    if (!out) throw Error(source, "cannot write " + what + ": " + one_line(OIIO::geterror()));
+    if (!out->supports("ioproxy"))
+        throw Error(source, std::string("cannot encode ") + format + " in memory");
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
     if (!compression.empty()) spec.attribute("Compression", compression);
-
-    // Encoded in memory, then written by write_file_atomic, which checks every write: OIIO
-    // 2.4's file writers report success on a full disk (or past RLIMIT_FSIZE) and would leave a
-    // truncated image in place. A writer without I/O proxies falls back to a temporary file.
-    if (out->supports("ioproxy")) {
-        std::vector<unsigned char> bytes;
-        OIIO::Filesystem::IOVecOutput memory(bytes);
-        bool ok = out->set_ioproxy(&memory) && out->open(path, spec) &&
-                  out->write_image(type, image.pixels.data());
-        ok = out->close() && ok;
-        if (!ok) throw Error(path, "cannot write " + what + ": " + one_line(out->geterror()));
-        write_file_atomic(
-            path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-        return;
-    }
-    const std::string temp = temp_path_for(path);
-    bool ok = out->open(temp, spec) && out->write_image(type, image.pixels.data());
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    // OIIO picks nothing from the name when the format is given; it only appears in messages.
+    bool ok = out->set_ioproxy(&memory) && out->open(source.empty() ? "image" : source, spec) &&
+              out->write_image(type, image.pixels.data());
     ok = out->close() && ok;
-    if (!ok) {
-        const std::string message = one_line(out->geterror());
-        discard_temp_file(temp);
-        throw Error(path, "cannot write " + what + ": " + message);
-    }
-    commit_temp_file(temp, path);
+    if (!ok) throw Error(source, "cannot write " + what + ": " + one_line(out->geterror()));
+    return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 template <typename T>
-Image<T> read_image_file(const std::string& path, const char* format, int channels,
-                         const std::string& what) {
-    const OIIO::TypeDesc type = OIIO::BaseTypeFromC<T>::value;
-    const std::string bytes = read_file(path);
-    if (std::string(format) == "png") check_png_complete(bytes, path, what);
+void write_image_file(const std::string& path, const Image<T>& image, const char* format,
+                      const std::string& compression, const std::string& what) {
+    // Encoded in memory, then written by write_file_atomic, which checks every write: OIIO
+    // 2.4's file writers report success on a full disk (or past RLIMIT_FSIZE) and would leave a
+    // truncated image in place. Every format ov9d writes (PNG, JPEG, OpenEXR) has I/O proxies.
+    write_file_atomic(path, encode_image(image, format, compression, what, path));
+}
 
-    // Decoding from memory: the file is read once, whole, as checked above.
+template <typename T>
+Image<T> decode_image(const std::string& bytes, const char* format, int channels,
+                      const std::string& what, const std::string& source) {
+    const OIIO::TypeDesc type = OIIO::BaseTypeFromC<T>::value;
+    if (std::string(format) == "png") check_png_complete(bytes, source, what);
+
     OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(format);
-    if (!in) throw Error(path, "cannot read " + what + ": " + one_line(OIIO::geterror()));
+    if (!in) throw Error(source, "cannot read " + what + ": " + one_line(OIIO::geterror()));
     in->set_ioproxy(&memory);
     OIIO::ImageSpec spec;
-    if (!in->open(path, spec))
-        throw Error(path, "cannot read " + what + ": " + one_line(in->geterror()));
+    if (!in->open(source.empty() ? "image" : source, spec))
+        throw Error(source, "cannot read " + what + ": " + one_line(in->geterror()));
     if (spec.nchannels != channels)
-        throw Error(path, what + " has " + std::to_string(spec.nchannels) + " channels, expected " +
-                              std::to_string(channels));
+        throw Error(source, what + " has " + std::to_string(spec.nchannels) +
+                                " channels, expected " + std::to_string(channels));
     if (spec.format != type)
-        throw Error(path,
+        throw Error(source,
                     what + " has " + spec.format.c_str() + " pixels, expected " + type.c_str());
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 ||
         size_t(spec.width) * size_t(spec.height) > kMaxPixels)
-        throw Error(path, what + " has an unsupported size " + std::to_string(spec.width) + "×" +
-                              std::to_string(spec.height));
+        throw Error(source, what + " has an unsupported size " + std::to_string(spec.width) + "×" +
+                                std::to_string(spec.height));
 
     Image<T> image;
     image.width = spec.width;
@@ -131,16 +124,28 @@ Image<T> read_image_file(const std::string& path, const char* format, int channe
     image.pixels.resize(size_t(spec.width) * spec.height * channels);
     if (!in->read_image(0, 0, 0, channels, type, image.pixels.data())) {
         const std::string message = one_line(in->geterror());
-        throw Error(path, "cannot decode " + what + " (corrupt?): " + message);
+        throw Error(source, "cannot decode " + what + " (corrupt?): " + message);
     }
     in->close();
     return image;
 }
 
-#define OV9D_IMAGE_FILE(T)                                                              \
-    template void write_image_file<T>(const std::string&, const Image<T>&, const char*, \
-                                      const std::string&, const std::string&);          \
-    template Image<T> read_image_file<T>(const std::string&, const char*, int, const std::string&);
+template <typename T>
+Image<T> read_image_file(const std::string& path, const char* format, int channels,
+                         const std::string& what) {
+    // Decoding from memory: the file is read once, whole, and a PNG checked complete first.
+    return decode_image<T>(read_file(path), format, channels, what, path);
+}
+
+#define OV9D_IMAGE_FILE(T)                                                                      \
+    template void write_image_file<T>(const std::string&, const Image<T>&, const char*,         \
+                                      const std::string&, const std::string&);                  \
+    template Image<T> read_image_file<T>(const std::string&, const char*, int,                  \
+                                         const std::string&);                                   \
+    template std::string encode_image<T>(const Image<T>&, const char*, const std::string&,      \
+                                         const std::string&, const std::string&);               \
+    template Image<T> decode_image<T>(const std::string&, const char*, int, const std::string&, \
+                                      const std::string&);
 OV9D_IMAGE_FILE(std::uint8_t)
 OV9D_IMAGE_FILE(std::uint16_t)
 OV9D_IMAGE_FILE(float)

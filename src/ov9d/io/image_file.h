@@ -25,4 +25,13 @@ template <typename T>
 Image<T> read_image_file(const std::string& path, const char* format, int channels,
                          const std::string& what);
 
+// The same in memory: encode_image gives the file's bytes, decode_image reads them (as
+// read_image_file does, truncated PNGs included); `source` names the image in messages.
+template <typename T>
+std::string encode_image(const Image<T>& image, const char* format, const std::string& compression,
+                         const std::string& what, const std::string& source);
+template <typename T>
+Image<T> decode_image(const std::string& bytes, const char* format, int channels,
+                      const std::string& what, const std::string& source);
+
 }  // namespace ov9d

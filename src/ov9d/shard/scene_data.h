@@ -1,0 +1,32 @@
+// One scene's annotations as the shard writer needs them, read once per scene and shared by
+// the samples of its images (which may be built on several threads).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ov9d/io/bop_scene.h"
+#include "ov9d/io/dataset_layout.h"
+
+namespace ov9d {
+
+struct SceneData {
+    std::string split, name;
+    SceneCameras cameras;  // every image of the scene (BOP lists each in scene_camera.json)
+    SceneGt gt;            // images without instances may be absent
+    SceneGtInfos gt_info;
+    std::vector<int> im_ids;  // ascending
+
+    const std::vector<SceneGtInstance>& instances(int im_id) const;
+    // The instance's gt_info entry; throws ov9d::Error naming scene_gt_info.json when missing.
+    const SceneGtInfo& info(int im_id, int gt_index) const;
+    std::string gt_info_path;
+};
+
+// Reads scene_camera.json, scene_gt.json and scene_gt_info.json. Throws ov9d::Error naming the
+// file that is missing or malformed, or scene_gt.json when it names an image scene_camera.json
+// lacks.
+SceneData read_scene_data(const DatasetLayout& layout, const std::string& split,
+                          const std::string& name);
+
+}  // namespace ov9d
