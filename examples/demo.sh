@@ -4,8 +4,10 @@
 # verified with `ov9d check`, posed again from its depth and masks by the estimators (the PCA
 # baseline, and NOCS → Umeyama + RANSAC on the dataset's own NOCS maps, clean and corrupted:
 # σ 0.01 noise, 30% outliers), scored by `ov9d eval`, and drawn by `ov9d vis`. Prints the
-# table; proposes the objects' symmetries; then renders two multi-object scenes (objects settled by physics in a room) and checks
-# them. Writes demo-out/ (datasets, predictions, reports, pictures).
+# table; proposes the objects' symmetries; renders two multi-object scenes (objects settled by
+# physics in a room) and checks them; writes OV9D's splits and WebDataset shards (the train
+# split, and instance crops of the multi-object scenes) and checks those. Writes demo-out/
+# (datasets, predictions, reports, pictures, shards).
 set -euo pipefail
 ov9d=${1:-build/ov9d}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -57,6 +59,18 @@ echo
 echo
 "$ov9d" check "$out/oo3d9d_multi"
 echo
+# Training shards: OV9D's splits of the single-object dataset (duck stands in for the unseen
+# categories, absent here; 2 held-out views an object instead of 50), its train split as
+# WebDataset shards, and the multi-object scenes as one 480×480 crop per visible instance.
+"$ov9d" split --dataset "$dataset" --out "$out/splits.json" --test-categories duck \
+    --views-per-instance 2
+rm -rf "$out/shards_train" "$out/shards_crops"
+"$ov9d" shard --dataset "$dataset" --splits "$out/splits.json" --split train \
+    --shuffle-seed 0 --max-count 10 --out "$out/shards_train"
+"$ov9d" shard --dataset "$out/oo3d9d_multi" --samples instance --out "$out/shards_crops"
+"$ov9d" check "$out/shards_train"
+"$ov9d" check "$out/shards_crops"
+echo
 # The table: OV9D's metrics (mean over categories, %) for each estimator.
 echo "| estimator | IoU25 | IoU50 | IoU75 | 5°2cm | 5°5cm | 10°5cm | 10°10cm | Rel 5°5cm | Rel 10°5cm | Rel 10°10cm |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
@@ -65,6 +79,7 @@ for method in pca oracle noisy; do
 done
 echo
 echo "reports: $out/report_{pca,oracle,noisy}/ (report.md, report.json, curves.png, instances.csv)"
+echo "shards: $out/shards_train/ (train split), $out/shards_crops/ (instance crops)"
 echo "symmetry proposals: $out/annotations_proposed/ (review them:"
 echo "    $ov9d annotate serve $root/examples/objects --annotations $out/annotations_proposed)"
 echo "pictures: $dataset/contact_sheet.png, $out/vis_pca/ (boxes: truth green, PCA blue),"
