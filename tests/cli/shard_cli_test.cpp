@@ -50,20 +50,31 @@ TEST(ShardCli, KilledAtRandomMomentsThenRerunGivesTheSameShards) {
     const std::string out = dir + "/out";
     Rng rng(2026);
     int mid_run_kills = 0;
-    for (int round = 0; round < 5; ++round) {
+    const size_t total = shard_files(ref).size();
+    for (int round = 0; round < 4; ++round) {
         SpawnOptions options;
         options.err_path = dir + "/err_" + std::to_string(round) + ".txt";
+        const size_t before = fs::exists(out) ? shard_files(out).size() : 0;
         const pid_t pid = spawn_ov9d(shard_args(out), options);
-        std::this_thread::sleep_for(std::chrono::milliseconds(100 + rng.below(900)));
-        const int code = kill_child(pid);
-        if (code == 128 + SIGKILL) {
-            const size_t finished = fs::exists(out) ? shard_files(out).size() : 0;
-            if (finished > 0 && finished < shard_files(ref).size()) ++mid_run_kills;
-            EXPECT_FALSE(fs::exists(out + "/key_to_shard.json") &&
-                         finished < shard_files(ref).size())
+        // Kill amid shards, not in the start-up: once this attempt has finished a shard of its
+        // own, after a random further delay.
+        int code = 0;
+        bool ended = false;
+        while (!(ended = child_exited(pid, &code)) &&
+               (fs::exists(out) ? shard_files(out).size() : 0) <= before)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (!ended) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(rng.below(400)));
+            code = kill_child(pid);
+        }
+        const size_t finished = shard_files(out).size();
+        if (code == 128 + SIGKILL && finished < total) {
+            ++mid_run_kills;
+            EXPECT_FALSE(fs::exists(out + "/key_to_shard.json"))
                 << "key_to_shard.json before the last shard";
         }
         expect_shards_match_reference(out, reference, "after kill " + std::to_string(round));
+        if (finished == total) break;
     }
     EXPECT_GT(mid_run_kills, 0) << "no kill landed between shards; the test proved nothing";
     const CliResult last = run_ov9d_argv(shard_args(out));

@@ -160,8 +160,9 @@ TEST(ShardDataset, CountAndByteLimitsHold) {
     for (size_t i = 0; i < files.size(); ++i) {
         const std::uint64_t size = fs::file_size(by_bytes + "/" + files[i]);
         EXPECT_LE(size, s.max_bytes) << files[i];
-        if (i + 1 < files.size())
+        if (i + 1 < files.size()) {
             EXPECT_GT(size + first_sample_bytes[int(i + 1)], s.max_bytes) << files[i];
+        }
     }
 
     // A sample larger than the limit is an error naming it, and leaves no shard.
@@ -314,8 +315,9 @@ TEST(ShardDataset, SplitsSelectExactlyTheirImages) {
             EXPECT_TRUE(all.insert(key).second) << key << " is in two splits";
         }
         EXPECT_EQ(int(keys.size()), splits.counts[size_t(split_from_name(name))].images) << name;
-        if (std::string(name) == "test_unseen_category")
+        if (std::string(name) == "test_unseen_category") {
             for (const std::string& key : keys) EXPECT_EQ(key.rfind("duck_001_000_", 0), 0u) << key;
+        }
         if (std::string(name) == "test_unseen_view") {
             std::set<std::string> expected;
             for (const auto& [scene, im_ids] : splits.unseen_views)

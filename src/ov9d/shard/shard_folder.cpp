@@ -50,13 +50,25 @@ void remove_shard_temporaries(const std::string& folder) {
 std::vector<std::string> shard_sample_keys(const std::string& shard_path) {
     std::vector<std::string> keys;
     std::unordered_set<std::string> seen;
+    std::uint64_t bytes = kTarEndBytes;
     read_tar_members(shard_path, false, [&](const TarMember& m) {
+        bytes += tar_member_bytes(m.size);
         const std::string key = m.name.substr(0, m.name.find('.'));
         if (!keys.empty() && keys.back() == key) return;
         if (!seen.insert(key).second)
             throw Error(shard_path, "the members of " + key + " are not adjacent");
         keys.push_back(key);
     });
+    // libarchive reads a tar cut between two members as whole; a shard of ov9d's is exactly its
+    // members and the end blocks, so anything else is not one to keep.
+    std::error_code ec;
+    const std::uint64_t size = fs::file_size(shard_path, ec);
+    if (ec || size != bytes)
+        throw Error(shard_path, "is " + std::to_string(size) +
+                                    " bytes, its members and end "
+                                    "blocks make " +
+                                    std::to_string(bytes) +
+                                    ": not a whole shard as ov9d writes them; remove it");
     return keys;
 }
 

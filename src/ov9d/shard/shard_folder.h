@@ -17,7 +17,8 @@ int count_finished_shards(const std::string& folder);
 void remove_shard_temporaries(const std::string& folder);
 
 // The keys of a shard's samples in order (a member's key is its name up to the first dot).
-// Throws ov9d::Error naming the shard when a key's members are not adjacent.
+// Throws ov9d::Error naming the shard when a key's members are not adjacent or the file is not
+// exactly its members and the end blocks (a shard cut between two members reads as whole).
 std::vector<std::string> shard_sample_keys(const std::string& shard_path);
 
 // Writes key_to_shard.json ({"key": shard index, …} in shard order, one line as Python's

@@ -17,8 +17,7 @@ Json shard_manifest(const ShardSettings& settings);
 // settings differ from `manifest` (saying which).
 void check_or_start_manifest(const std::string& folder, const Json& manifest);
 
-// Rewrites shards.json with "status": "complete", the shard and sample counts, and the members
-// each sample has.
+// Rewrites shards.json with "status": "complete" and the shard and sample counts.
 void complete_manifest(const std::string& folder, const Json& manifest, int shards,
                        long long samples);
 

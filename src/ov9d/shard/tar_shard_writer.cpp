@@ -42,7 +42,8 @@ TarShardWriter::TarShardWriter(std::string path)
         archive_write_set_bytes_per_block(archive_, 512) != ARCHIVE_OK ||
         archive_write_set_bytes_in_last_block(archive_, 1) != ARCHIVE_OK ||
         archive_write_open_fd(archive_, fd_) != ARCHIVE_OK) {
-        const std::string why = archive_ ? archive_error_string(archive_) : "out of memory";
+        const char* e = archive_ ? archive_error_string(archive_) : "out of memory";
+        const std::string why = e ? e : "unknown libarchive error";
         discard();
         throw Error(path_, "cannot start the shard: " + why);
     }
@@ -94,7 +95,8 @@ void TarShardWriter::add(const std::string& name, std::string_view bytes) {
 void TarShardWriter::finish() {
     if (!archive_) throw Error(path_, "the shard is finished or failed");
     if (archive_write_close(archive_) != ARCHIVE_OK) {
-        const std::string why = archive_error_string(archive_);
+        const char* e = archive_error_string(archive_);
+        const std::string why = e ? e : "write failed";
         discard();
         throw Error(path_, "cannot finish the shard: " + why);
     }
