@@ -1,6 +1,7 @@
 // check_dataset on a hand-built dataset whose every number is known (tiny_dataset.h): clean it
 // has no finding; each corruption gives the finding that names it, and nothing throws.
 #include "ov9d/check/dataset_check.h"
+#include "../check/findings_of.h"
 
 #include <gtest/gtest.h>
 
@@ -35,19 +36,8 @@ class TinyCheck : public ::testing::Test {
     std::string root_;
 };
 
-// The findings of `check` (any severity) in the report.
-std::vector<Finding> of_check(const CheckReport& r, const std::string& check) {
-    std::vector<Finding> out;
-    for (const Finding& f : r.findings)
-        if (f.check == check) out.push_back(f);
-    return out;
-}
-
-std::string all_lines(const CheckReport& r) {
-    std::string text;
-    for (const Finding& f : r.findings) text += format_finding(f) + "\n";
-    return text;
-}
+using test::all_lines;
+using test::of_check;
 
 TEST_F(TinyCheck, CleanDatasetHasNoErrorsAndCountsWhatItChecked) {
     const CheckReport r = check();

@@ -2,6 +2,7 @@
 // scenes, two samples per shard): clean they have no finding; each copy corrupted one way gives
 // the finding that names the check, the shard and the sample, and nothing throws.
 #include "ov9d/shard/shard_check.h"
+#include "../check/findings_of.h"
 
 #include <gtest/gtest.h>
 
@@ -63,18 +64,8 @@ std::string edit_first_sample(const std::string& shard, const std::string& suffi
     return key;
 }
 
-std::vector<Finding> of_check(const CheckReport& r, const std::string& check) {
-    std::vector<Finding> out;
-    for (const Finding& f : r.findings)
-        if (f.check == check) out.push_back(f);
-    return out;
-}
-
-std::string all_lines(const CheckReport& r) {
-    std::string text;
-    for (const Finding& f : r.findings) text += format_finding(f) + "\n";
-    return text;
-}
+using test::all_lines;
+using test::of_check;
 
 bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
