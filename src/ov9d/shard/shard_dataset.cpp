@@ -16,13 +16,14 @@
 #include "ov9d/io/dataset.h"
 #include "ov9d/io/folder_lock.h"
 #include "ov9d/shard/image_sample.h"
+#include "ov9d/shard/image_stream.h"
 #include "ov9d/shard/instance_sample.h"
 #include "ov9d/shard/sample_key.h"
 #include "ov9d/shard/shard_folder.h"
 #include "ov9d/shard/shard_manifest.h"
 #include "ov9d/shard/shard_sample.h"
+#include "ov9d/shard/shard_sequence.h"
 #include "ov9d/shard/split_filter.h"
-#include "ov9d/shard/tar_shard_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -69,96 +70,55 @@ std::vector<SceneDir> selected_scenes(const ShardSettings& s) {
     return scenes;
 }
 
-// The keys the finished shards hold, one shard at a time, checked against this run's order.
-class FinishedShards {
-  public:
-    FinishedShards(std::string folder, int shards) : folder_(std::move(folder)), shards_(shards) {}
-
-    bool exhausted() {
-        while (next_ >= keys_.size() && shard_ < shards_) {
-            keys_ = shard_sample_keys((fs::path(folder_) / shard_file_name(shard_++)).string());
-            next_ = 0;
-        }
-        return next_ >= keys_.size();
-    }
-    // Consumes the next key, which must be `expected`.
-    void consume(const std::string& expected) {
-        if (keys_[next_] != expected)
-            throw Error((fs::path(folder_) / shard_file_name(shard_ - 1)).string(),
-                        "holds sample " + keys_[next_] + " where this run's order has " + expected +
-                            ": the dataset or the settings changed since it was written; "
-                            "remove the folder or use another --out");
-        ++next_;
-        ++samples_;
-    }
-    long long samples() const { return samples_; }
-
-  private:
-    std::string folder_;
-    int shards_, shard_ = 0;
-    std::vector<std::string> keys_;
-    size_t next_ = 0;
-    long long samples_ = 0;
-};
-
-// One image on its way through the pipeline.
-struct ImageTask {
-    std::shared_ptr<const SceneData> scene;
-    int im_id = 0;
-    size_t already_written = 0;  // its first samples are in finished shards
-    std::vector<ShardSample> samples;
-};
-
-// Writes samples into shards in order, starting a shard when the current one is full.
-class ShardSequence {
-  public:
-    ShardSequence(const ShardSettings& s, int first_index) : s_(s), next_index_(first_index) {}
-
-    void write(const ShardSample& sample) {
-        const std::uint64_t bytes = sample.tar_bytes();
-        if (s_.max_bytes && bytes + kTarEndBytes > s_.max_bytes)
-            throw Error(sample.key, "sample takes " + std::to_string(bytes + kTarEndBytes) +
-                                        " bytes in a shard, more than --max-bytes " +
-                                        std::to_string(s_.max_bytes));
-        if (writer_ &&
-            (count_ >= s_.max_count || (s_.max_bytes && writer_->size() + bytes > s_.max_bytes)))
-            finish();
-        if (!writer_) {
-            writer_ = std::make_unique<TarShardWriter>(
-                (fs::path(s_.out) / shard_file_name(next_index_)).string());
-            count_ = 0;
-        }
-        for (const ShardMember& m : sample.members)
-            writer_->add(sample.key + "." + m.suffix, m.bytes);
-        ++count_;
-        ++written_;
-    }
-    void finish() {
-        if (!writer_) return;
-        bytes_ += writer_->size();
-        writer_->finish();
-        writer_.reset();
-        ++next_index_;
-    }
-    int shards() const { return next_index_; }
-    long long written() const { return written_; }
-    std::uint64_t bytes() const { return bytes_; }
-
-  private:
-    const ShardSettings& s_;
-    int next_index_;
-    std::unique_ptr<TarShardWriter> writer_;
-    int count_ = 0;
-    long long written_ = 0;
-    std::uint64_t bytes_ = 0;
-};
-
 void check_settings(const ShardSettings& s) {
     if (s.max_count < 1) throw Error("", "--max-count must be at least 1");
     if (s.jobs < 0) throw Error("", "--jobs must be 0 (all cores) or more");
     if (s.order.window_images < 1) throw Error("", "--shuffle-window must be at least 1");
     if (!s.splits.empty() && s.split.empty())
         throw Error(s.splits, "--splits needs --split NAME: which of its splits to shard");
+}
+
+// The image's samples not yet in finished shards.
+void build_samples(const ShardSettings& s, const SampleSource& source, ImageTask* task) {
+    if (s.samples == SampleKind::Image) {
+        if (task->already_written == 0)
+            task->samples.push_back(image_sample(source, *task->scene, task->im_id));
+        return;
+    }
+    if (task->already_written >=
+        instance_sample_keys(*task->scene, task->im_id, s.crop, nullptr).size())
+        return;
+    task->samples = instance_samples(source, *task->scene, task->im_id, s.crop);
+    task->samples.erase(task->samples.begin(), task->samples.begin() + long(task->already_written));
+}
+
+// Reads images on the calling thread in order, builds their samples in parallel, writes them
+// in order; at most `tokens` images in flight, so memory stays bounded.
+void run_pipeline(const ShardSettings& s, const SampleSource& source, ImageStream* stream,
+                  ShardSequence* sequence) {
+    const size_t threads =
+        s.jobs > 0 ? size_t(s.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
+    tbb::parallel_pipeline(
+        4 * threads,
+        tbb::make_filter<void, std::shared_ptr<ImageTask>>(tbb::filter_mode::serial_in_order,
+                                                           [&](tbb::flow_control& fc) {
+                                                               std::shared_ptr<ImageTask> task =
+                                                                   stream->next(s.on_image);
+                                                               if (!task) fc.stop();
+                                                               return task;
+                                                           }) &
+            tbb::make_filter<std::shared_ptr<ImageTask>, std::shared_ptr<ImageTask>>(
+                tbb::filter_mode::parallel,
+                [&](std::shared_ptr<ImageTask> task) {
+                    build_samples(s, source, task.get());
+                    return task;
+                }) &
+            tbb::make_filter<std::shared_ptr<ImageTask>, void>(
+                tbb::filter_mode::serial_in_order, [&](std::shared_ptr<ImageTask> task) {
+                    for (const ShardSample& sample : task->samples) sequence->write(sample);
+                    if (s.on_image) s.on_image();
+                }));
 }
 
 }  // namespace
@@ -183,102 +143,18 @@ ShardReport shard_dataset(const ShardSettings& s) {
     const int kept = count_finished_shards(s.out);
     FinishedShards finished(s.out, kept);
 
-    std::vector<int> counts;
     long long total_images = 0;
-    for (const SceneDir& scene : scenes) {
-        counts.push_back(scene.images);
-        total_images += scene.images;
-    }
+    for (const SceneDir& scene : scenes) total_images += scene.images;
     if (s.on_start) s.on_start(size_t(total_images));
-    const std::vector<std::vector<size_t>> windows = scene_windows(counts, s.order);
-
-    ShardReport report;
-    report.shards_kept = kept;
-    ShardSequence sequence(s, kept);
-    std::unique_ptr<tbb::global_control> threads;
-    if (s.jobs > 0)
-        threads = std::make_unique<tbb::global_control>(
-            tbb::global_control::max_allowed_parallelism, size_t(s.jobs));
-    const size_t tokens =
-        4 * std::max<size_t>(1, s.jobs > 0 ? size_t(s.jobs) : std::thread::hardware_concurrency());
-
-    // The producer's place: a window's scenes and its images in order.
-    size_t window = 0, position = 0;
-    std::vector<std::shared_ptr<const SceneData>> window_scenes;
-    std::vector<std::pair<size_t, int>> window_images;  // (scene in window, im_id)
-    auto load_window = [&](size_t w) {
-        window_scenes.assign(windows[w].size(), nullptr);
-        tbb::parallel_for(size_t(0), windows[w].size(), [&](size_t i) {
-            const SceneDir& dir = scenes[windows[w][i]];
-            window_scenes[i] = std::make_shared<const SceneData>(
-                read_scene_data(source.layout, dir.split, dir.name));
-        });
-        std::vector<std::pair<size_t, int>> images;
-        for (size_t i = 0; i < window_scenes.size(); ++i)
-            for (int im_id : window_scenes[i]->im_ids) images.push_back({i, im_id});
-        window_images.clear();
-        for (size_t k : seeded_permutation(images.size(), s.order.seed, 1, w))
-            window_images.push_back(images[k]);
-        position = 0;
-    };
-    auto keys_of = [&](const SceneData& scene, int im_id) {
+    const SampleKeys keys = [&s](const SceneData& scene, int im_id,
+                                 std::map<std::string, long long>* skipped) {
         return s.samples == SampleKind::Image
                    ? std::vector<std::string>{image_sample_key(scene.name, im_id)}
-                   : instance_sample_keys(scene, im_id, s.crop, nullptr);
+                   : instance_sample_keys(scene, im_id, s.crop, skipped);
     };
-
-    tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, std::shared_ptr<ImageTask>>(
-            tbb::filter_mode::serial_in_order,
-            [&](tbb::flow_control& fc) -> std::shared_ptr<ImageTask> {
-                for (;;) {
-                    while (position >= window_images.size()) {
-                        if (window >= windows.size()) {
-                            fc.stop();
-                            return nullptr;
-                        }
-                        load_window(window++);
-                    }
-                    const auto [i, im_id] = window_images[position++];
-                    auto task = std::make_shared<ImageTask>();
-                    task->scene = window_scenes[i];
-                    task->im_id = im_id;
-                    if (!filter.keeps(*task->scene, im_id)) {
-                        if (s.on_image) s.on_image();
-                        continue;
-                    }
-                    ++report.images;
-                    const std::vector<std::string> keys =
-                        s.samples == SampleKind::Image
-                            ? keys_of(*task->scene, im_id)
-                            : instance_sample_keys(*task->scene, im_id, s.crop, &report.skipped);
-                    for (const std::string& key : keys) {
-                        if (finished.exhausted()) break;
-                        finished.consume(key);
-                        ++task->already_written;
-                    }
-                    return task;
-                }
-            }) &
-            tbb::make_filter<std::shared_ptr<ImageTask>, std::shared_ptr<ImageTask>>(
-                tbb::filter_mode::parallel,
-                [&](std::shared_ptr<ImageTask> task) {
-                    const size_t n = keys_of(*task->scene, task->im_id).size();
-                    if (task->already_written >= n) return task;
-                    if (s.samples == SampleKind::Image)
-                        task->samples.push_back(image_sample(source, *task->scene, task->im_id));
-                    else
-                        task->samples = instance_samples(source, *task->scene, task->im_id, s.crop);
-                    task->samples.erase(task->samples.begin(),
-                                        task->samples.begin() + long(task->already_written));
-                    return task;
-                }) &
-            tbb::make_filter<std::shared_ptr<ImageTask>, void>(
-                tbb::filter_mode::serial_in_order, [&](std::shared_ptr<ImageTask> task) {
-                    for (const ShardSample& sample : task->samples) sequence.write(sample);
-                    if (s.on_image) s.on_image();
-                }));
+    ImageStream stream(source.layout, scenes, s.order, filter, keys, &finished);
+    ShardSequence sequence(s.out, kept, s.max_count, s.max_bytes);
+    run_pipeline(s, source, &stream, &sequence);
     if (!finished.exhausted())
         throw Error(s.out,
                     "its finished shards hold more samples than this run's order has: "
@@ -286,6 +162,10 @@ ShardReport shard_dataset(const ShardSettings& s) {
                     "another --out");
     sequence.finish();
 
+    ShardReport report;
+    report.shards_kept = kept;
+    report.images = stream.images();
+    report.skipped = stream.skipped();
     report.shards = sequence.shards();
     report.written = sequence.written();
     report.samples = finished.samples() + report.written;

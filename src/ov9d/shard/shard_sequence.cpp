@@ -1,0 +1,42 @@
+#include "ov9d/shard/shard_sequence.h"
+
+#include <filesystem>
+
+#include "ov9d/core/error.h"
+
+namespace ov9d {
+
+ShardSequence::ShardSequence(std::string folder, int first_index, int max_count,
+                             std::uint64_t max_bytes)
+    : folder_(std::move(folder)),
+      next_index_(first_index),
+      max_count_(max_count),
+      max_bytes_(max_bytes) {}
+
+void ShardSequence::write(const ShardSample& sample) {
+    const std::uint64_t bytes = sample.tar_bytes();
+    if (max_bytes_ && bytes + kTarEndBytes > max_bytes_)
+        throw Error(sample.key, "sample takes " + std::to_string(bytes + kTarEndBytes) +
+                                    " bytes in a shard, more than --max-bytes " +
+                                    std::to_string(max_bytes_));
+    if (writer_ && (count_ >= max_count_ || (max_bytes_ && writer_->size() + bytes > max_bytes_)))
+        finish();
+    if (!writer_) {
+        writer_ = std::make_unique<TarShardWriter>(
+            (std::filesystem::path(folder_) / shard_file_name(next_index_)).string());
+        count_ = 0;
+    }
+    for (const ShardMember& m : sample.members) writer_->add(sample.key + "." + m.suffix, m.bytes);
+    ++count_;
+    ++written_;
+}
+
+void ShardSequence::finish() {
+    if (!writer_) return;
+    bytes_ += writer_->size();
+    writer_->finish();
+    writer_.reset();
+    ++next_index_;
+}
+
+}  // namespace ov9d
