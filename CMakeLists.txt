@@ -41,6 +41,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # The library, one static target per stage (docs/conventions.md, "Stages"). A stage compiles
 # against an include folder that holds only itself and the stages it declares (symbolic links
@@ -76,7 +77,7 @@ endfunction()
 # In the order of the data flow: a stage may use only those before it that it names.
 ov9d_stage(core PUBLIC_LIBS Eigen3::Eigen)
 ov9d_stage(io DEPENDS core PUBLIC_LIBS nlohmann_json::nlohmann_json PkgConfig::OIIO
-           PRIVATE_LIBS OpenEXR::OpenEXR)
+           PRIVATE_LIBS OpenEXR::OpenEXR PkgConfig::LIBDEFLATE)
 # TinyGLTF before assimp: libdraco (an assimp dependency) exports a private copy of tinygltf's
 # symbols with another ABI, and the dynamic linker binds to whichever library comes first.
 ov9d_stage(mesh DEPENDS core io PRIVATE_LIBS TinyGLTF::TinyGLTF assimp::assimp Qhull::qhull_r)

@@ -23,7 +23,7 @@ namespace {
 
 std::vector<std::string> shard_args(const std::string& out) {
     // Instance crops of the multi-object scenes (decoded, cropped, encoded): slow enough to be
-    // killed amid a shard; two samples a shard, so many shards finish along the way.
+    // killed amid a shard; one sample a shard, so many shards finish along the way.
     return {
         "shard",       "--dataset", multi_dataset(),  "--out", out,      "--samples", "instance",
         "--max-count", "2",         "--shuffle-seed", "4",     "--jobs", "2"};
@@ -64,7 +64,7 @@ TEST(ShardCli, KilledAtRandomMomentsThenRerunGivesTheSameShards) {
                (fs::exists(out) ? shard_files(out).size() : 0) <= before)
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         if (!ended) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(rng.below(400)));
+            std::this_thread::sleep_for(std::chrono::milliseconds(rng.below(40)));
             code = kill_child(pid);
         }
         const size_t finished = shard_files(out).size();

@@ -20,3 +20,9 @@ endforeach()
 # The proposal benchmark builds its meshes with the tests' procedural shapes.
 target_sources(bench_propose PRIVATE ${PROJECT_SOURCE_DIR}/tests/symmetry/procedural_meshes.cpp)
 target_include_directories(bench_propose PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The shard-writing benchmark runs the command line as a child process (peak memory).
+add_executable(bench_shard bench_shard.cpp)
+target_link_libraries(bench_shard PRIVATE ov9d_bench_common)
+target_compile_definitions(bench_shard PRIVATE OV9D_CLI="$<TARGET_FILE:ov9d>")
+add_dependencies(bench_shard ov9d)

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "ov9d/core/error.h"
+#include "ov9d/io/atomic_file.h"
+#include "ov9d/io/grey_png.h"
 #include "ov9d/io/image_file.h"
 
 namespace ov9d {
@@ -26,7 +29,13 @@ void write_mask_png(const std::string& path, const MaskImage& mask) {
 }
 
 MaskImage read_mask_png(const std::string& path) {
-    MaskImage mask = read_image_file<std::uint8_t>(path, "png", 1, "mask PNG");
+    return decode_mask_png(read_file(path), path);
+}
+
+MaskImage decode_mask_png(const std::string& bytes, const std::string& source) {
+    std::optional<MaskImage> fast = decode_grey8_png(bytes, source);
+    MaskImage mask =
+        fast ? std::move(*fast) : decode_image<std::uint8_t>(bytes, "png", 1, "mask PNG", source);
     // Other tools write 1 for set; everything downstream sees 0 or 255.
     for (std::uint8_t& v : mask.pixels) v = v ? 255 : 0;
     return mask;

@@ -33,6 +33,8 @@ DepthImage read_depth_png(const std::string& path);                      // 1-ch
 
 void write_mask_png(const std::string& path, const MaskImage& mask);  // atomic; nonzero → 255
 MaskImage read_mask_png(const std::string& path);  // 1-channel 8-bit; nonzero counts as set
+// The same from a file's bytes already read; `source` names it in messages.
+MaskImage decode_mask_png(const std::string& bytes, const std::string& source);
 
 // Converts depth in mm (0 = no surface) to BOP's uint16 values: round(mm / depth_scale),
 // clamped to 65535. Ties round to even, as numpy.round in bop_toolkit's save_depth; 0, negative,

@@ -58,9 +58,10 @@ void check_png_complete(const std::string& bytes, const std::string& path,
 
 }  // namespace
 
-template <typename T>
-std::string encode_image(const Image<T>& image, const char* format, const std::string& compression,
-                         const std::string& what, const std::string& source) {
+// Encodes in memory; `configure` adds the writer's attributes to the spec.
+template <typename T, typename Configure>
+std::string encode_with(const Image<T>& image, const char* format, const std::string& what,
+                        const std::string& source, const Configure& configure) {
     const OIIO::TypeDesc type = OIIO::BaseTypeFromC<T>::value;
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
         image.pixels.size() != size_t(image.width) * image.height * image.channels)
@@ -73,7 +74,7 @@ std::string encode_image(const Image<T>& image, const char* format, const std::s
     if (!out->supports("ioproxy"))
         throw Error(source, std::string("cannot encode ") + format + " in memory");
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
-    if (!compression.empty()) spec.attribute("Compression", compression);
+    configure(spec);
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);
     // OIIO picks nothing from the name when the format is given; it only appears in messages.
@@ -82,6 +83,23 @@ std::string encode_image(const Image<T>& image, const char* format, const std::s
     ok = out->close() && ok;
     if (!ok) throw Error(source, "cannot write " + what + ": " + one_line(out->geterror()));
     return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+template <typename T>
+std::string encode_image(const Image<T>& image, const char* format, const std::string& compression,
+                         const std::string& what, const std::string& source) {
+    return encode_with(image, format, what, source, [&](OIIO::ImageSpec& spec) {
+        if (!compression.empty()) spec.attribute("Compression", compression);
+    });
+}
+
+template <typename T>
+std::string encode_png_fast(const Image<T>& image, const std::string& what,
+                            const std::string& source) {
+    return encode_with(image, "png", what, source, [](OIIO::ImageSpec& spec) {
+        spec.attribute("png:compressionLevel", 1);
+        spec.attribute("png:filter", 16);  // PNG_FILTER_SUB alone: no per-row filter search
+    });
 }
 
 template <typename T>
@@ -145,7 +163,9 @@ Image<T> read_image_file(const std::string& path, const char* format, int channe
     template std::string encode_image<T>(const Image<T>&, const char*, const std::string&,      \
                                          const std::string&, const std::string&);               \
     template Image<T> decode_image<T>(const std::string&, const char*, int, const std::string&, \
-                                      const std::string&);
+                                      const std::string&);                                      \
+    template std::string encode_png_fast<T>(const Image<T>&, const std::string&,                \
+                                            const std::string&);
 OV9D_IMAGE_FILE(std::uint8_t)
 OV9D_IMAGE_FILE(std::uint16_t)
 OV9D_IMAGE_FILE(float)

@@ -30,6 +30,12 @@ Image<T> read_image_file(const std::string& path, const char* format, int channe
 template <typename T>
 std::string encode_image(const Image<T>& image, const char* format, const std::string& compression,
                          const std::string& what, const std::string& source);
+// A lossless PNG for data written once and read by a loader (shard crops): zlib level 1 and the
+// Sub filter, about 4× faster to encode than the default and about a fifth larger. (OIIO 2.4's
+// PNG writer ignores the "Compression" attribute encode_image sets.)
+template <typename T>
+std::string encode_png_fast(const Image<T>& image, const std::string& what,
+                            const std::string& source);
 template <typename T>
 Image<T> decode_image(const std::string& bytes, const char* format, int channels,
                       const std::string& what, const std::string& source);

@@ -12,23 +12,32 @@
 namespace ov9d {
 namespace {
 
-// mask.json / mask_visib.json: {gt_index: RLE}, as bop_imagewise.save_masks writes them.
-ShardMember masks_member(const SampleSource& source, const SceneData& scene, int im_id,
-                         const char* folder) {
-    Json masks = Json::object();
+// mask.json and mask_visib.json: {gt_index: RLE}, as bop_imagewise.save_masks writes them. An
+// instance nothing occludes has a mask_visib file identical to its mask: decoded once.
+std::pair<ShardMember, ShardMember> masks_members(const SampleSource& source,
+                                                  const SceneData& scene, int im_id) {
+    Json masks = Json::object(), masks_visib = Json::object();
     const size_t n = scene.instances(im_id).size();
-    for (size_t g = 0; g < n; ++g) {
-        const std::string path =
-            source.layout.mask_path(scene.split, scene.name, folder, im_id, int(g));
-        const MaskImage mask = read_mask_png(path);
+    auto rle_of = [&](const std::string& bytes, const std::string& path) {
+        const MaskImage mask = decode_mask_png(bytes, path);
         if (mask.width != source.width || mask.height != source.height)
             throw Error(path, "mask is " + std::to_string(mask.width) + "×" +
                                   std::to_string(mask.height) + ", camera.json says " +
                                   std::to_string(source.width) + "×" +
                                   std::to_string(source.height));
-        masks[std::to_string(g)] = to_json(encode_mask_rle(mask));
+        return to_json(encode_mask_rle(mask));
+    };
+    for (size_t g = 0; g < n; ++g) {
+        const std::string key = std::to_string(g);
+        const DatasetLayout& layout = source.layout;
+        const std::string path = layout.mask_path(scene.split, scene.name, "mask", im_id, int(g));
+        const std::string visib_path =
+            layout.mask_path(scene.split, scene.name, "mask_visib", im_id, int(g));
+        const std::string bytes = read_file(path), visib_bytes = read_file(visib_path);
+        masks[key] = rle_of(bytes, path);
+        masks_visib[key] = visib_bytes == bytes ? masks[key] : rle_of(visib_bytes, visib_path);
     }
-    return json_member(std::string(folder) + ".json", masks);
+    return {json_member("mask.json", masks), json_member("mask_visib.json", masks_visib)};
 }
 
 }  // namespace
@@ -78,8 +87,9 @@ ShardSample image_sample(const SampleSource& source, const SceneData& scene, int
     std::error_code ec;
     if (std::filesystem::is_regular_file(nocs, ec))
         sample.members.push_back({"nocs.png", read_file(nocs)});
-    sample.members.push_back(masks_member(source, scene, im_id, "mask"));
-    sample.members.push_back(masks_member(source, scene, im_id, "mask_visib"));
+    auto [masks, masks_visib] = masks_members(source, scene, im_id);
+    sample.members.push_back(std::move(masks));
+    sample.members.push_back(std::move(masks_visib));
 
     const std::vector<SceneGtInstance>& instances = scene.instances(im_id);
     sample.members.push_back(json_member(

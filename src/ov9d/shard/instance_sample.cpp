@@ -21,7 +21,7 @@ std::string reason_kind(const std::string& reason) {
 
 template <typename T>
 ShardMember png_member(const char* suffix, const Image<T>& image, const std::string& source) {
-    return {suffix, encode_image(image, "png", "", suffix, source)};
+    return {suffix, encode_png_fast(image, suffix, source)};
 }
 
 ShardMember crop_masks_member(const SampleSource& source, const SceneData& scene, int im_id,

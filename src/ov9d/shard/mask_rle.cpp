@@ -1,29 +1,86 @@
 #include "ov9d/shard/mask_rle.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "ov9d/core/error.h"
 #include "ov9d/io/json_reader.h"
 
 namespace ov9d {
 
+namespace {
+
+// Runs of alternating values, unset first.
+class RunBuilder {
+  public:
+    explicit RunBuilder(std::vector<std::uint32_t>* counts) : counts_(counts) {}
+    void add(bool set, std::uint64_t n) {
+        if (n == 0) return;
+        if (set != value_) {
+            counts_->push_back(std::uint32_t(run_));  // a leading 0 when the first pixel is set
+            value_ = set;
+            run_ = 0;
+        }
+        run_ += n;
+    }
+    void finish() { counts_->push_back(std::uint32_t(run_)); }
+
+  private:
+    std::vector<std::uint32_t>* counts_;
+    bool value_ = false;
+    std::uint64_t run_ = 0;
+};
+
+// The first and last set pixel of a row, or false when it has none; 8 bytes at a time, since
+// most of a mask's rows and columns are empty.
+bool row_extent(const std::uint8_t* row, int width, int* first, int* last) {
+    int x = 0;
+    for (; x + 8 <= width; x += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, row + x, 8);
+        if (word) break;
+    }
+    while (x < width && !row[x]) ++x;
+    if (x == width) return false;
+    *first = x;
+    int end = width - 1;
+    while (!row[end]) --end;
+    *last = end;
+    return true;
+}
+
+}  // namespace
+
 MaskRle encode_mask_rle(const MaskImage& mask) {
     MaskRle rle{mask.height, mask.width, {}};
-    if (mask.width <= 0 || mask.height <= 0) return rle;
-    bool run_value = false;
-    std::uint32_t run = 0;
-    for (int x = 0; x < mask.width; ++x) {
-        for (int y = 0; y < mask.height; ++y) {
-            const bool set = mask.at(x, y, 0) != 0;
-            if (set != run_value) {
-                rle.counts.push_back(run);  // a leading 0 when the first pixel is set
-                run_value = set;
-                run = 0;
-            }
-            ++run;
-        }
+    const int w = mask.width, h = mask.height;
+    if (w <= 0 || h <= 0) return rle;
+    // Column-major runs, walked only over the box that holds set pixels: outside it every
+    // column (or column part) is one stretch of unset pixels.
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    for (int y = 0; y < h; ++y) {
+        int first = 0, last = 0;
+        if (!row_extent(mask.pixels.data() + size_t(y) * w, w, &first, &last)) continue;
+        x0 = std::min(x0, first);
+        x1 = std::max(x1, last);
+        y0 = std::min(y0, y);
+        y1 = y;
     }
-    rle.counts.push_back(run);
+    RunBuilder runs(&rle.counts);
+    if (x1 < 0) {
+        runs.add(false, std::uint64_t(w) * h);
+        runs.finish();
+        return rle;
+    }
+    runs.add(false, std::uint64_t(x0) * h);
+    for (int x = x0; x <= x1; ++x) {
+        runs.add(false, std::uint64_t(y0));
+        for (int y = y0; y <= y1; ++y) runs.add(mask.at(x, y, 0) != 0, 1);
+        runs.add(false, std::uint64_t(h - 1 - y1));
+    }
+    runs.add(false, std::uint64_t(w - 1 - x1) * h);
+    runs.finish();
     return rle;
 }
 

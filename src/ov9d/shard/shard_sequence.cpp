@@ -20,7 +20,7 @@ void ShardSequence::write(const ShardSample& sample) {
                                     " bytes in a shard, more than --max-bytes " +
                                     std::to_string(max_bytes_));
     if (writer_ && (count_ >= max_count_ || (max_bytes_ && writer_->size() + bytes > max_bytes_)))
-        finish();
+        finish_in_background();
     if (!writer_) {
         writer_ = std::make_unique<TarShardWriter>(
             (std::filesystem::path(folder_) / shard_file_name(next_index_)).string());
@@ -31,12 +31,26 @@ void ShardSequence::write(const ShardSample& sample) {
     ++written_;
 }
 
-void ShardSequence::finish() {
-    if (!writer_) return;
+ShardSequence::~ShardSequence() {
+    if (finishing_.valid()) finishing_.wait();
+}
+
+void ShardSequence::wait_for_background() {
+    if (finishing_.valid()) finishing_.get();  // rethrows its ov9d::Error
+}
+
+void ShardSequence::finish_in_background() {
+    wait_for_background();
     bytes_ += writer_->size();
-    writer_->finish();
-    writer_.reset();
+    finishing_ = std::async(
+        std::launch::async,
+        [writer = std::shared_ptr<TarShardWriter>(std::move(writer_))] { writer->finish(); });
     ++next_index_;
+}
+
+void ShardSequence::finish() {
+    if (writer_) finish_in_background();
+    wait_for_background();
 }
 
 }  // namespace ov9d

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <string>
 
@@ -18,9 +19,13 @@ class ShardSequence {
     // The first shard written is shard-<first_index>.tar in `folder`; max_bytes 0 = no limit.
     ShardSequence(std::string folder, int first_index, int max_count, std::uint64_t max_bytes);
 
-    // Throws ov9d::Error naming the sample when it alone exceeds max_bytes.
+    ~ShardSequence();  // waits for a shard still being finished (its error is lost)
+
+    // Throws ov9d::Error naming the sample when it alone exceeds max_bytes, or the error of
+    // finishing the previous shard.
     void write(const ShardSample& sample);
-    // Finishes the shard being written, if any.
+    // Finishes the shard being written, if any, and waits until every shard is on disk under
+    // its name; throws ov9d::Error if one could not be.
     void finish();
 
     int shards() const { return next_index_; }  // finished shards, counting earlier ones
@@ -28,11 +33,17 @@ class ShardSequence {
     std::uint64_t bytes() const { return bytes_; }  // of the shards finished here
 
   private:
+    // Closing, fsync and rename of a full shard run on another thread while the next one fills;
+    // at most one at a time, and its outcome is collected before the next starts.
+    void finish_in_background();
+    void wait_for_background();
+
     std::string folder_;
     int next_index_;
     int max_count_;
     std::uint64_t max_bytes_;
     std::unique_ptr<TarShardWriter> writer_;
+    std::future<void> finishing_;
     int count_ = 0;
     long long written_ = 0;
     std::uint64_t bytes_ = 0;

@@ -36,10 +36,11 @@ TarShardWriter::TarShardWriter(std::string path)
     if (fd_ < 0)
         throw Error(path_, std::string("cannot create the shard: ") + std::strerror(errno));
     archive_ = archive_write_new();
-    // One 512-byte block at a time and no padding of the last one: the shard's size is then
-    // exactly its members plus the end blocks, so --max-bytes can be held to the byte.
+    // 64 KiB writes, and no padding of the last block: the shard's size is then exactly its
+    // members plus the end blocks, so --max-bytes can be held to the byte. (The block size
+    // changes how the bytes are written, not which bytes.)
     if (!archive_ || archive_write_set_format_ustar(archive_) != ARCHIVE_OK ||
-        archive_write_set_bytes_per_block(archive_, 512) != ARCHIVE_OK ||
+        archive_write_set_bytes_per_block(archive_, 65536) != ARCHIVE_OK ||
         archive_write_set_bytes_in_last_block(archive_, 1) != ARCHIVE_OK ||
         archive_write_open_fd(archive_, fd_) != ARCHIVE_OK) {
         const char* e = archive_ ? archive_error_string(archive_) : "out of memory";
