@@ -645,13 +645,13 @@ std::vector<Stage> breakdown_instance(const Options& opt, const std::string& dat
                           sink += crop_nearest(nocs[i], box(i), side).pixels.size();
                       })});
     stages.push_back({"encode rgb crop PNG", us_per_item(n, [&](int i) {
-                          sink += encode_image(crgb[i], "png", "", "rgb", "bench").size();
+                          sink += encode_png_fast(crgb[i], "rgb", "bench").size();
                       })});
     stages.push_back({"encode depth crop PNG", us_per_item(n, [&](int i) {
-                          sink += encode_image(cdepth[i], "png", "", "depth", "bench").size();
+                          sink += encode_png_fast(cdepth[i], "depth", "bench").size();
                       })});
     stages.push_back({"encode NOCS crop PNG", us_per_item(n, [&](int i) {
-                          sink += encode_image(cnocs[i], "png", "", "nocs", "bench").size();
+                          sink += encode_png_fast(cnocs[i], "nocs", "bench").size();
                       })});
     stages.push_back({"2 masks: decode + crop + RLE + JSON", us_per_item(n, [&](int i) {
                           const SceneData& s = *images[i].scene;
