@@ -235,7 +235,10 @@ std::vector<HeldOutInstance> choose_unseen_instances(
     const std::set<std::string> test(settings.test_categories.begin(),
                                      settings.test_categories.end());
     std::vector<HeldOutInstance> chosen;
-    for (const auto& [category, obj_ids] : instances_of) {
+    for (const auto& entry : instances_of) {
+        // Named copies: C++17 lambdas cannot capture structured bindings (clang refuses).
+        const std::string& category = entry.first;
+        const std::set<int>& obj_ids = entry.second;
         if (test.count(category) || int(obj_ids.size()) <= settings.min_instances) continue;
         int left = settings.instances_per_category;
         if (left == 0) continue;
