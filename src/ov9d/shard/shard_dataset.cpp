@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <thread>
@@ -93,31 +95,40 @@ void build_samples(const ShardSettings& s, const SampleSource& source, ImageTask
 }
 
 // Reads images on the calling thread in order, builds their samples in parallel, writes them
-// in order; at most `tokens` images in flight, so memory stays bounded.
+// in order; at most `tokens` images in flight, so memory stays bounded. Tasks travel as raw
+// pointers owned here: oneTBB does not destroy the items in flight of a pipeline an exception
+// cancels, so items that own memory would leak.
 void run_pipeline(const ShardSettings& s, const SampleSource& source, ImageStream* stream,
                   ShardSequence* sequence) {
     const size_t threads =
         s.jobs > 0 ? size_t(s.jobs) : std::max(1u, std::thread::hardware_concurrency());
     const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
+    std::mutex owned_mutex;
+    std::map<ImageTask*, std::shared_ptr<ImageTask>> owned;
     tbb::parallel_pipeline(
         4 * threads,
-        tbb::make_filter<void, std::shared_ptr<ImageTask>>(tbb::filter_mode::serial_in_order,
-                                                           [&](tbb::flow_control& fc) {
-                                                               std::shared_ptr<ImageTask> task =
-                                                                   stream->next(s.on_image);
-                                                               if (!task) fc.stop();
-                                                               return task;
-                                                           }) &
-            tbb::make_filter<std::shared_ptr<ImageTask>, std::shared_ptr<ImageTask>>(
-                tbb::filter_mode::parallel,
-                [&](std::shared_ptr<ImageTask> task) {
-                    build_samples(s, source, task.get());
-                    return task;
-                }) &
-            tbb::make_filter<std::shared_ptr<ImageTask>, void>(
-                tbb::filter_mode::serial_in_order, [&](std::shared_ptr<ImageTask> task) {
+        tbb::make_filter<void, ImageTask*>(tbb::filter_mode::serial_in_order,
+                                           [&](tbb::flow_control& fc) -> ImageTask* {
+                                               std::shared_ptr<ImageTask> task =
+                                                   stream->next(s.on_image);
+                                               if (!task) {
+                                                   fc.stop();
+                                                   return nullptr;
+                                               }
+                                               const std::lock_guard<std::mutex> lock(owned_mutex);
+                                               return owned.emplace(task.get(), task).first->first;
+                                           }) &
+            tbb::make_filter<ImageTask*, ImageTask*>(tbb::filter_mode::parallel,
+                                                     [&](ImageTask* task) {
+                                                         build_samples(s, source, task);
+                                                         return task;
+                                                     }) &
+            tbb::make_filter<ImageTask*, void>(
+                tbb::filter_mode::serial_in_order, [&](ImageTask* task) {
                     for (const ShardSample& sample : task->samples) sequence->write(sample);
                     if (s.on_image) s.on_image();
+                    const std::lock_guard<std::mutex> lock(owned_mutex);
+                    owned.erase(task);
                 }));
 }
 
