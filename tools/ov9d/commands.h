@@ -43,6 +43,12 @@ void add_vis_command(CLI::App& app, Action* action);
 // Registers `ov9d split` (tools/ov9d/split.cpp).
 void add_split_command(CLI::App& app, Action* action);
 
+// Registers `ov9d plan single|multi` (tools/ov9d/plan.cpp).
+void add_plan_command(CLI::App& app, Action* action);
+
+// Registers `ov9d merge` (tools/ov9d/merge.cpp).
+void add_merge_command(CLI::App& app, Action* action);
+
 // Registers `ov9d shard` (tools/ov9d/shard.cpp).
 void add_shard_command(CLI::App& app, Action* action);
 

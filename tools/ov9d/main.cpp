@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
     ov9d::cli::add_estimate_command(app, &action);
     ov9d::cli::add_eval_command(app, &action);
     ov9d::cli::add_vis_command(app, &action);
+    ov9d::cli::add_plan_command(app, &action);
+    ov9d::cli::add_merge_command(app, &action);
     ov9d::cli::add_split_command(app, &action);
     ov9d::cli::add_shard_command(app, &action);
     ov9d::cli::add_annotate_command(app, &action);

@@ -6,45 +6,13 @@
 #include <string>
 
 #include "commands.h"
+#include "job_options.h"
 #include "ov9d/core/error.h"
 #include "ov9d/core/progress.h"
 #include "ov9d/generate/multi_dataset.h"
 
 namespace ov9d::cli {
 namespace {
-
-struct MultiOptions {
-    std::string objects, recipe, out, annotations, distractors, only_scenes;
-    int scenes = 0;  // 0: the recipe's
-    std::uint64_t seed = 0;
-    bool seed_given = false;
-    int jobs = 0;
-    bool strict = false, force = false;
-};
-
-// "3:5" → [3, 5); "3:" → [3, recipe scenes).
-void parse_scene_range(const std::string& text, int* begin, int* end) {
-    const auto colon = text.find(':');
-    const auto number = [&](const std::string& s, int fallback) {
-        if (s.empty()) return fallback;
-        size_t used = 0;
-        int v = -1;
-        try {
-            v = std::stoi(s, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != s.size() || v < 0)
-            throw Error("--only-scenes", "'" + text + "' is not A:B with whole numbers A < B");
-        return v;
-    };
-    if (colon == std::string::npos)
-        throw Error("--only-scenes", "'" + text + "' is not A:B (e.g. 3:4 for scene 3 alone)");
-    *begin = number(text.substr(0, colon), 0);
-    *end = number(text.substr(colon + 1), -1);
-    if (*end >= 0 && *end <= *begin)
-        throw Error("--only-scenes", "'" + text + "' is empty: A must be below B");
-}
 
 void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
     std::printf(
@@ -86,23 +54,7 @@ void print_report(const MultiDatasetReport& r, const MultiOptions& opt) {
 }
 
 int render_multi_command(const MultiOptions& opt) {
-    MultiDatasetJob job;
-    job.objects = opt.objects;
-    job.recipe = read_multi_recipe(opt.recipe);
-    if (opt.scenes != 0) {
-        if (opt.scenes < 1) throw Error("--scenes", "must be at least 1");
-        job.recipe.scenes = opt.scenes;
-    }
-    if (opt.seed_given) job.recipe.seed = opt.seed;
-    job.out = opt.out;
-    job.annotations = opt.annotations;
-    job.distractors = opt.distractors;
-    if (!opt.only_scenes.empty())
-        parse_scene_range(opt.only_scenes, &job.scene_begin, &job.scene_end);
-    job.strict = opt.strict;
-    job.force = opt.force;
-    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
-    job.threads = opt.jobs;
+    const MultiDatasetJob job = multi_job_of(opt);
     print_report(render_multi_dataset(job), opt);
     return 0;
 }
@@ -129,21 +81,17 @@ void add_render_multi_command(CLI::App& render, Action* action) {
         "--out /tmp/multi --scenes 2 --jobs 2\n"
         "  ov9d render multi --objects examples/objects --recipe scenes/oo3d9d_multi.json "
         "--out /tmp/multi --only-scenes 1:2");
-    multi->add_option("--objects", opt->objects, "object set (annotated)")->required();
-    multi->add_option("--recipe", opt->recipe, "recipe JSON (scenes/oo3d9d_multi.json)")
-        ->required();
+    add_multi_selection_options(multi, opt.get());
     multi->add_option("--out", opt->out, "dataset folder (refused if another recipe made it)")
         ->required();
     multi->add_option("--annotations", opt->annotations,
                       "folder of symmetry annotations <name>.json (default: none)");
     multi->add_option("--distractors", opt->distractors,
                       "a second object set, seen but never annotated (default: the recipe's)");
-    multi->add_option("--scenes", opt->scenes, "scenes (default: the recipe's)");
-    multi->add_option("--seed", opt->seed, "random seed (default: the recipe's)")
-        ->each([opt](const std::string&) { opt->seed_given = true; });
     multi->add_option("--jobs", opt->jobs, "threads (default: all cores)");
-    multi->add_option("--only-scenes", opt->only_scenes,
-                      "render only scenes A:B (A included, B not)");
+    multi->add_option("--unit", opt->unit,
+                      "render only work unit i of N (its share of the scenes), into its own "
+                      "--out; `ov9d merge` assembles the units");
     multi->add_flag("--strict", opt->strict, "stop at a broken mesh instead of skipping it");
     multi->add_flag("--force", opt->force,
                     "write into a folder another recipe (or not ov9d) made, rendering again");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "job_options.h"
 #include "ov9d/core/error.h"
 #include "ov9d/core/progress.h"
 #include "ov9d/generate/single_dataset.h"
@@ -13,59 +14,8 @@
 namespace ov9d::cli {
 namespace {
 
-struct SingleOptions {
-    std::string objects, recipe, out, annotations;
-    int views = 0;  // 0: the recipe's
-    std::uint64_t seed = 0;
-    bool seed_given = false;
-    int jobs = 0;
-    std::vector<std::string> only;
-    std::string view_range;
-    bool strict = false, force = false;
-};
-
-// "17:18" → [17, 18); "17:" → [17, recipe views).
-void parse_view_range(const std::string& text, int* begin, int* end) {
-    const auto colon = text.find(':');
-    const auto number = [&](const std::string& s, int fallback) {
-        if (s.empty()) return fallback;
-        size_t used = 0;
-        int v = -1;
-        try {
-            v = std::stoi(s, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != s.size() || v < 0)
-            throw Error("--view-range", "'" + text + "' is not A:B with whole numbers A < B");
-        return v;
-    };
-    if (colon == std::string::npos)
-        throw Error("--view-range", "'" + text + "' is not A:B (e.g. 17:18 for view 17 alone)");
-    *begin = number(text.substr(0, colon), 0);
-    *end = number(text.substr(colon + 1), -1);
-    if (*end >= 0 && *end <= *begin)
-        throw Error("--view-range", "'" + text + "' is empty: A must be below B");
-}
-
 int render_single_command(const SingleOptions& opt) {
-    SingleDatasetJob job;
-    job.objects = opt.objects;
-    job.recipe = read_single_recipe(opt.recipe);
-    if (opt.views != 0) {
-        if (opt.views < 1) throw Error("--views", "must be at least 1");
-        job.recipe.views = opt.views;
-    }
-    if (opt.seed_given) job.recipe.seed = opt.seed;
-    job.out = opt.out;
-    job.annotations = opt.annotations;
-    job.only = opt.only;
-    if (!opt.view_range.empty()) parse_view_range(opt.view_range, &job.view_begin, &job.view_end);
-    job.strict = opt.strict;
-    job.force = opt.force;
-    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
-    job.threads = opt.jobs;
-
+    const SingleDatasetJob job = single_job_of(opt);
     const SingleDatasetReport r = render_single_dataset(job);
     const StageSeconds& s = r.seconds;
     const double busy = s.load + s.gt + s.rgb + s.write;
@@ -118,24 +68,19 @@ void add_render_single_command(CLI::App& render, Action* action) {
         "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
         "--out /tmp/demo --views 10 --jobs 2\n"
         "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
-        "--out /tmp/one --only bottle_001 --view-range 17:18");
-    single
-        ->add_option("--objects", opt->objects,
-                     "object set: objectset.json, a folder holding one, or an OmniObject3D tree")
-        ->required();
-    single->add_option("--recipe", opt->recipe, "recipe JSON (scenes/oo3d9d_single.json)")
-        ->required();
+        "--out /tmp/one --only bottle_001 --view-range 17:18\n"
+        "  ov9d render single --objects examples/objects --recipe scenes/oo3d9d_single.json "
+        "--views 10 --unit 2/4 --out /tmp/units/unit_2   (then: ov9d merge /tmp/units/unit_* "
+        "--out /tmp/merged)");
+    add_single_selection_options(single, opt.get());
     single->add_option("--out", opt->out, "dataset folder (refused if another recipe made it)")
         ->required();
     single->add_option("--annotations", opt->annotations,
                        "folder of symmetry annotations <name>.json (default: none)");
-    single->add_option("--views", opt->views, "views per object (default: the recipe's)");
-    single->add_option("--seed", opt->seed, "random seed (default: the recipe's)")
-        ->each([opt](const std::string&) { opt->seed_given = true; });
     single->add_option("--jobs", opt->jobs, "threads (default: all cores)");
-    single->add_option("--only", opt->only, "render only these objects (names)")->delimiter(',');
-    single->add_option("--view-range", opt->view_range,
-                       "render only views A:B (A included, B not) of each object");
+    single->add_option("--unit", opt->unit,
+                       "render only work unit i of N (i/N: a Slurm array task's share), into "
+                       "its own --out; `ov9d merge` assembles the units");
     single->add_flag("--strict", opt->strict, "stop at a broken mesh instead of skipping it");
     single->add_flag("--force", opt->force,
                      "write into a folder another recipe (or not ov9d) made, rendering again");

@@ -182,23 +182,81 @@ std::vector<std::string> class_list_of(const ObjectSet& set) {
     return {categories.begin(), categories.end()};
 }
 
+// The contact sheet's rows of scenes [begin, end): a row a scene, at most `max_rows`.
+std::vector<ContactSheetSource> scene_rows(const MultiRecipe& recipe, int begin, int end,
+                                           int max_rows) {
+    std::vector<ContactSheetSource> rows;
+    for (int s = begin; s < end && int(rows.size()) < max_rows; ++s) {
+        ContactSheetSource row{"scene " + std::to_string(s), {}};
+        for (int c = 0; c < recipe.captures.count; ++c)
+            row.frames.push_back(capture_frame(recipe, s, c));
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+UnitRecord multi_unit_record(const MultiDatasetJob& whole, int whole_end,
+                             const MultiDatasetJob& part, int part_end) {
+    UnitRecord record;
+    record.unit = *part.unit;
+    record.job = {{"command", "render multi"},
+                  {"scenes", whole.recipe.scenes},
+                  {"scene_range", {whole.scene_begin, whole_end}},
+                  {"contact_rows", whole.contact_sheet_scenes}};
+    for (int s = part.scene_begin; s < part_end; ++s)
+        for (int c = 0; c < part.recipe.captures.count; ++c)
+            record.frames.push_back(capture_frame(part.recipe, s, c));
+    record.contact_rows =
+        scene_rows(part.recipe, part.scene_begin, part_end, whole.contact_sheet_scenes);
+    record.contact_per_row = part.recipe.captures.count;
+    return record;
+}
+
 }  // namespace
 
-MultiDatasetReport render_multi_dataset(const MultiDatasetJob& job) {
+std::vector<UnitPart> plan_multi_units(const MultiDatasetJob& job, int units) {
+    if (units < 1) throw Error("--units", "must be at least 1");
+    const int end = job.scene_end < 0 ? job.recipe.scenes : job.scene_end;
+    std::vector<UnitPart> parts;
+    for (int i = 0; i < units; ++i) {
+        UnitPart part;
+        part.unit = {i, units};
+        const auto [b, e] = unit_slice(end - job.scene_begin, part.unit);
+        part.frames = (e - b) * job.recipe.captures.count;
+        if (e > b) part.items.push_back({"", job.scene_begin + int(b), job.scene_begin + int(e)});
+        parts.push_back(std::move(part));
+    }
+    return parts;
+}
+
+MultiDatasetReport render_multi_dataset(const MultiDatasetJob& whole_job) {
     const auto start_all = SteadyClock::now();
-    const MultiRecipe& recipe = job.recipe;
-    const int scene_end = job.scene_end < 0 ? recipe.scenes : job.scene_end;
-    if (job.scene_begin < 0 || scene_end <= job.scene_begin || scene_end > recipe.scenes)
-        throw Error("--only-scenes", std::to_string(job.scene_begin) + ":" +
-                                         std::to_string(scene_end) + " is not within the " +
+    const MultiRecipe& recipe = whole_job.recipe;
+    const int whole_end = whole_job.scene_end < 0 ? recipe.scenes : whole_job.scene_end;
+    if (whole_job.scene_begin < 0 || whole_end <= whole_job.scene_begin ||
+        whole_end > recipe.scenes)
+        throw Error("--only-scenes", std::to_string(whole_job.scene_begin) + ":" +
+                                         std::to_string(whole_end) + " is not within the " +
                                          std::to_string(recipe.scenes) + " scenes");
+    // A unit renders its slice of the scenes; a scene is never split between units.
+    MultiDatasetJob job = whole_job;
+    if (job.unit) {
+        const auto [b, e] = unit_slice(whole_end - whole_job.scene_begin, *job.unit);
+        job.scene_begin = whole_job.scene_begin + int(b);
+        job.scene_end = whole_job.scene_begin + int(e);
+    }
+    const int scene_end = job.scene_end < 0 ? recipe.scenes : job.scene_end;
     ObjectSet target_set = open_object_set(job.objects);
     const std::string distractor_source =
         job.distractors.empty() ? recipe.distractors.objects : job.distractors;
     DatasetLayout layout;
     layout.root = job.out;
     layout.rgb_ext = rgb_extension(parse_rgb_format(recipe.rgb));
-    DatasetSession session(layout, run_identity(recipe), job.force);
+    Json identity = run_identity(recipe);
+    if (job.unit) identity["unit"] = format_unit_spec(*job.unit);
+    DatasetSession session(layout, identity, job.force);
+    if (job.unit)
+        write_unit_record(layout, multi_unit_record(whole_job, whole_end, job, scene_end));
     std::optional<tbb::global_control> threads;
     if (job.threads > 0)
         threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(job.threads));
@@ -240,17 +298,10 @@ MultiDatasetReport render_multi_dataset(const MultiDatasetJob& job) {
     report.broken = targets.broken();
     if (distractors)
         for (const auto& b : distractors->broken()) report.broken.push_back(b);
-    if (job.contact_sheet_scenes > 0) {
-        std::vector<ContactSheetSource> rows;
-        for (int s = job.scene_begin; s < scene_end && int(rows.size()) < job.contact_sheet_scenes;
-             ++s) {
-            ContactSheetSource row{"scene " + std::to_string(s), {}};
-            for (int c = 0; c < recipe.captures.count; ++c)
-                row.frames.push_back(capture_frame(recipe, s, c));
-            rows.push_back(std::move(row));
-        }
-        report.contact_sheet = session.write_contact_sheet(rows, recipe.captures.count);
-    }
+    if (job.contact_sheet_scenes > 0)
+        report.contact_sheet = session.write_contact_sheet(
+            scene_rows(recipe, job.scene_begin, scene_end, job.contact_sheet_scenes),
+            recipe.captures.count);
     report.wall_s = seconds_since(start_all);
     return report;
 }

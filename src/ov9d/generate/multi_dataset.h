@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,8 @@ struct MultiDatasetJob {
     int threads = 0;                // 0: all cores
     int contact_sheet_scenes = 10;  // scenes in contact_sheet.png (a row each); 0 = none
     int physics_retries = 3;        // scenes whose physics explodes are dropped again this often
+    // Only this unit's slice of the scenes above, into a folder of its own (work_unit.h).
+    std::optional<UnitSpec> unit;
 };
 
 struct MultiDatasetReport {
@@ -52,6 +55,9 @@ struct MultiDatasetReport {
     double wall_s = 0;
     std::string contact_sheet;
 };
+
+// The job's partition into `units` units: each unit's scenes and frames.
+std::vector<UnitPart> plan_multi_units(const MultiDatasetJob& job, int units);
 
 // Renders the job; progress (captures) on stderr. Throws ov9d::Error on bad input (a broken
 // object only when strict), a refused output folder, a scene no camera of the recipe can see

@@ -82,6 +82,54 @@ std::vector<ObjectPlan> plan_objects(const ObjectSet& set, const SingleDatasetJo
     return plans;
 }
 
+// The unit's slice of the frames, in the order one process renders them; objects left without
+// a frame are dropped.
+std::vector<ObjectPlan> unit_plans(std::vector<ObjectPlan> plans, const UnitSpec& unit) {
+    long long total = 0;
+    for (const ObjectPlan& p : plans) total += (long long)p.frames.size();
+    const auto [begin, end] = unit_slice(total, unit);
+    std::vector<ObjectPlan> kept;
+    long long index = 0;
+    for (ObjectPlan& plan : plans) {
+        ObjectPlan part = plan;
+        part.views.clear();
+        part.frames.clear();
+        part.scenes.clear();
+        for (size_t i = 0; i < plan.frames.size(); ++i, ++index) {
+            if (index < begin || index >= end) continue;
+            part.views.push_back(plan.views[i]);
+            part.frames.push_back(plan.frames[i]);
+            if (part.scenes.empty() || part.scenes.back() != plan.frames[i].scene)
+                part.scenes.push_back(plan.frames[i].scene);
+        }
+        if (!part.frames.empty()) kept.push_back(std::move(part));
+    }
+    return kept;
+}
+
+// What decides a unit's part besides run.json's identity: the selection and the view range.
+Json unit_job(const SingleDatasetJob& job, const std::vector<ObjectPlan>& all, int view_end) {
+    Json names = Json::array();
+    for (const ObjectPlan& p : all) names.push_back(p.entry->name);
+    return {{"command", "render single"},
+            {"views", job.recipe.views},
+            {"objects", names},
+            {"view_range", {job.view_begin, view_end}}};
+}
+
+UnitRecord single_unit_record(const SingleDatasetJob& job, const std::vector<ObjectPlan>& all,
+                              const std::vector<ObjectPlan>& part, int view_end) {
+    UnitRecord record;
+    record.unit = *job.unit;
+    record.job = unit_job(job, all, view_end);
+    for (const ObjectPlan& plan : part) {
+        record.frames.insert(record.frames.end(), plan.frames.begin(), plan.frames.end());
+        record.contact_rows.push_back({plan.entry->name, plan.frames});
+    }
+    record.contact_per_row = job.contact_sheet_views;
+    return record;
+}
+
 // Indices into plan.frames of the frames not done yet.
 std::vector<size_t> pending_frames(const DatasetSession& session, const ObjectPlan& plan) {
     std::vector<size_t> pending;
@@ -220,6 +268,24 @@ std::vector<std::string> class_list_of(const ObjectSet& set) {
 
 }  // namespace
 
+std::vector<UnitPart> plan_single_units(const SingleDatasetJob& job, int units) {
+    if (units < 1) throw Error("--units", "must be at least 1");
+    const int view_end = job.view_end < 0 ? job.recipe.views : job.view_end;
+    const ObjectSet set = open_object_set(job.objects);
+    const std::vector<ObjectPlan> all = plan_objects(set, job, view_end);
+    std::vector<UnitPart> parts;
+    for (int i = 0; i < units; ++i) {
+        UnitPart part;
+        part.unit = {i, units};
+        for (const ObjectPlan& plan : unit_plans(all, part.unit)) {
+            part.frames += (long long)plan.frames.size();
+            part.items.push_back({plan.entry->name, plan.views.front(), plan.views.back() + 1});
+        }
+        parts.push_back(std::move(part));
+    }
+    return parts;
+}
+
 SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
     const auto start_all = SteadyClock::now();
     const SingleRecipe& recipe = job.recipe;
@@ -229,13 +295,17 @@ SingleDatasetReport render_single_dataset(const SingleDatasetJob& job) {
                                         std::to_string(view_end) + " is not within the " +
                                         std::to_string(recipe.views) + " views");
     const ObjectSet set = open_object_set(job.objects);
-    const std::vector<ObjectPlan> plans = plan_objects(set, job, view_end);
+    const std::vector<ObjectPlan> all_plans = plan_objects(set, job, view_end);
+    const std::vector<ObjectPlan> plans = job.unit ? unit_plans(all_plans, *job.unit) : all_plans;
     const RecipeAssets assets = load_assets(recipe);
 
     DatasetLayout layout;
     layout.root = job.out;
     layout.rgb_ext = rgb_extension(parse_rgb_format(recipe.rgb));
-    DatasetSession session(layout, run_identity(recipe), job.force);
+    Json identity = run_identity(recipe);
+    if (job.unit) identity["unit"] = format_unit_spec(*job.unit);
+    DatasetSession session(layout, identity, job.force);
+    if (job.unit) write_unit_record(layout, single_unit_record(job, all_plans, plans, view_end));
 
     std::optional<tbb::global_control> threads;
     if (job.threads > 0)

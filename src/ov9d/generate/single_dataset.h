@@ -6,10 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ov9d/generate/work_unit.h"
 #include "ov9d/scene/single_recipe.h"
 
 namespace ov9d {
@@ -26,6 +28,9 @@ struct SingleDatasetJob {
     bool force = false;             // write into a folder made by another recipe or not by ov9d
     int threads = 0;                // 0: all cores
     int contact_sheet_views = 10;   // views per object in contact_sheet.png; 0 = none
+    // Only this unit's slice of the frames above (objects in set order, each one's views in
+    // order), into a folder of its own; `ov9d merge` assembles the units (work_unit.h).
+    std::optional<UnitSpec> unit;
 };
 
 // Wall-clock seconds summed over frames (frames overlap in time, so these add to more than
@@ -53,6 +58,21 @@ struct SingleDatasetReport {
     double wall_s = 0;
     std::string contact_sheet;  // path, or "" when none was written
 };
+
+// One unit's part of a job, for `ov9d plan`: the frames it renders, and (single-object jobs)
+// each object's views [begin, end) in it, or (multi-object jobs) its scenes [begin, end).
+struct UnitPart {
+    UnitSpec unit;
+    long long frames = 0;
+    struct Item {
+        std::string name;  // an object, or "" for a range of scenes
+        int begin = 0, end = 0;
+    };
+    std::vector<Item> items;
+};
+
+// The job's partition into `units` units (reads the object set's manifest, no mesh).
+std::vector<UnitPart> plan_single_units(const SingleDatasetJob& job, int units);
 
 // Renders the job. Progress goes to stderr. Throws ov9d::Error on bad input (a broken object
 // only when strict), a refused output folder, or a failed write (then only whole files exist
