@@ -141,6 +141,13 @@ if(OV9D_TESTS)
            COMMAND node ${PROJECT_SOURCE_DIR}/tests/browser/review_test.mjs
                    $<TARGET_FILE:ov9d> ${CMAKE_BINARY_DIR}/artifacts)
   set_tests_properties(browser.review PROPERTIES TIMEOUT 300 LABELS browser)
+  # ov9d on a real one-node Slurm cluster that the test starts on localhost and stops again
+  # (munged, slurmctld, slurmd from Debian's slurm-wlm and munge): an array job of work units
+  # and its dependent merge, then a unit cancelled mid-run and resubmitted alone.
+  add_test(NAME slurm.array_job
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/array_job_test.sh
+                   $<TARGET_FILE:ov9d> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.array_job PROPERTIES TIMEOUT 600 LABELS slurm)
 endif()
 
 if(OV9D_FUZZ)

@@ -8,7 +8,7 @@ APT_PACKAGES := cmake g++ make pkg-config \
     libembree-dev libassimp-dev libopenimageio-dev libopenexr-dev libeigen3-dev \
     nlohmann-json3-dev libtinygltf-dev libgtest-dev libtbb-dev libcli11-dev libqhull-dev \
     libbullet-dev libnanoflann-dev libcpp-httplib-dev libarchive-dev libdeflate-dev \
-    assimp-testmodels fonts-dejavu-core chromium nodejs python3
+    assimp-testmodels fonts-dejavu-core chromium nodejs python3 slurm-wlm munge
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "file_tree.h"
+#include "ov9d/io/bop_json.h"
 #include "process_kill.h"
 #include "run_cli.h"
-#include "ov9d/io/bop_json.h"
 
 namespace fs = std::filesystem;
 
@@ -26,18 +26,18 @@ constexpr const char* kMultiRecipe =
 
 std::vector<std::string> single_args(const std::string& recipe, const std::string& out,
                                      const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> a = {"render",    "single",   "--objects", kObjects, "--recipe",
-                                  recipe,      "--annotations", kAnnotations, "--out", out,
-                                  "--jobs",    "2"};
+    std::vector<std::string> a = {"render",   "single", "--objects",     kObjects,
+                                  "--recipe", recipe,   "--annotations", kAnnotations,
+                                  "--out",    out,      "--jobs",        "2"};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
 }
 
 std::vector<std::string> multi_args(const std::string& recipe, const std::string& out,
                                     const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> a = {"render",    "multi",    "--objects", kObjects, "--recipe",
-                                  recipe,      "--annotations", kAnnotations, "--out", out,
-                                  "--jobs",    "2"};
+    std::vector<std::string> a = {"render",   "multi", "--objects",     kObjects,
+                                  "--recipe", recipe,  "--annotations", kAnnotations,
+                                  "--out",    out,     "--jobs",        "2"};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
 }
@@ -54,9 +54,9 @@ TEST(Units, SingleObjectUnitsMergeToTheBytesOfOneProcess) {
     std::vector<std::string> merge = {"merge"};
     for (int i = 2; i >= 0; --i) {  // any order
         const std::string out = dir + "/unit_" + std::to_string(i);
-        expect_ok(run_ov9d_argv(single_args(dir + "/r.json", out,
-                                            {"--unit", std::to_string(i) + "/3"})),
-                  "unit " + std::to_string(i));
+        expect_ok(
+            run_ov9d_argv(single_args(dir + "/r.json", out, {"--unit", std::to_string(i) + "/3"})),
+            "unit " + std::to_string(i));
         merge.push_back(out);
     }
     merge.insert(merge.end(), {"--out", dir + "/merged"});
@@ -93,13 +93,89 @@ TEST(Units, MultiObjectUnitsMergeToTheBytesOfOneProcess) {
     EXPECT_TRUE(read_tree(dir + "/merged") == read_tree(dir + "/one"));
 }
 
+// `ov9d shard --units` reads the units in place; its shards are those of the merged dataset,
+// byte for byte, also when a BOP scene folder is split between units (multi: folder 000000
+// holds scenes 0 and 1, which two units render).
+TEST(Units, ShardsOfTheUnitsInPlaceAreThoseOfTheMergedDataset) {
+    const std::string dir = make_temp_dir("units_shard");
+    write_text(dir + "/single.json", kSingleRecipe);
+    write_text(dir + "/multi.json", kMultiRecipe);
+    std::vector<std::string> single_units, multi_units;
+    for (int i = 0; i < 3; ++i) {
+        single_units.push_back(dir + "/s" + std::to_string(i));
+        expect_ok(run_ov9d_argv(single_args(dir + "/single.json", single_units.back(),
+                                            {"--unit", std::to_string(i) + "/3"})),
+                  "single unit");
+    }
+    for (int i = 0; i < 2; ++i) {
+        multi_units.push_back(dir + "/m" + std::to_string(i));
+        expect_ok(run_ov9d_argv(multi_args(dir + "/multi.json", multi_units.back(),
+                                           {"--unit", std::to_string(i) + "/2"})),
+                  "multi unit");
+    }
+    const auto shard = [&](const std::vector<std::string>& source, const std::string& out,
+                           const std::vector<std::string>& extra) {
+        std::vector<std::string> a = {"shard"};
+        a.insert(a.end(), source.begin(), source.end());
+        a.insert(a.end(), {"--out", out, "--max-count", "7", "--jobs", "2"});
+        a.insert(a.end(), extra.begin(), extra.end());
+        return run_ov9d_argv(a);
+    };
+    const auto units_arg = [](const std::vector<std::string>& units) {
+        std::vector<std::string> a = {"--units"};
+        a.insert(a.end(), units.rbegin(), units.rend());  // any order
+        return a;
+    };
+    struct Case {
+        std::vector<std::string> units;
+        std::vector<std::string> extra;
+        int shards;
+    };
+    const std::vector<Case> cases = {
+        {single_units, {"--shuffle-seed", "3"}, 3},  // 20 images in shards of 7
+        {multi_units, {"--samples", "instance", "--min-box", "10"}, 0},
+    };
+    for (size_t c = 0; c < cases.size(); ++c) {
+        const std::string name = std::to_string(c);
+        std::vector<std::string> merge = {"merge"};
+        merge.insert(merge.end(), cases[c].units.begin(), cases[c].units.end());
+        merge.insert(merge.end(), {"--out", dir + "/merged" + name});
+        expect_ok(run_ov9d_argv(merge), "merge");
+        expect_ok(shard({"--dataset", dir + "/merged" + name}, dir + "/from_merged" + name,
+                        cases[c].extra),
+                  "shard the merged dataset");
+        const CliResult in_place =
+            shard(units_arg(cases[c].units), dir + "/from_units" + name, cases[c].extra);
+        expect_ok(in_place, "shard the units");
+        const Tree expected = read_tree(dir + "/from_merged" + name);
+        if (cases[c].shards > 0) EXPECT_TRUE(expected.count("shard-000002.tar")) << name;
+        EXPECT_GE(expected.size(), 3u) << "no shards written";
+        EXPECT_TRUE(read_tree(dir + "/from_units" + name) == expected)
+            << "case " << name << ": the units' shards differ from the merged dataset's";
+        expect_ok(run_ov9d_argv({"check", dir + "/from_units" + name}), "check the shards");
+    }
+
+    // Units that do not make one finished job are refused as merge refuses them.
+    const CliResult missing =
+        shard({"--units", single_units[0], single_units[2]}, dir + "/refused", {});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_EQ(missing.err, "error: units 1 of 3 are not among the folders given\n");
+    const CliResult both =
+        shard({"--dataset", dir + "/merged0", "--units", single_units[0]}, dir + "/refused", {});
+    EXPECT_EQ(both.exit_code, 1);
+    EXPECT_NE(both.err.find("--dataset DIR, or the work units of one job: --units"),
+              std::string::npos)
+        << both.err;
+    EXPECT_FALSE(fs::exists(dir + "/refused"));
+}
+
 TEST(Units, MergeRefusesUnitsThatDoNotMakeOneJob) {
     const std::string dir = make_temp_dir("units_refuse");
     write_text(dir + "/r.json", kSingleRecipe);
     for (int i = 0; i < 2; ++i)
-        expect_ok(run_ov9d_argv(single_args(dir + "/r.json", dir + "/u" + std::to_string(i),
-                                            {"--unit", std::to_string(i) + "/2", "--only",
-                                             "can_001,duck_001"})),
+        expect_ok(run_ov9d_argv(single_args(
+                      dir + "/r.json", dir + "/u" + std::to_string(i),
+                      {"--unit", std::to_string(i) + "/2", "--only", "can_001,duck_001"})),
                   "unit");
     const auto merge_err = [&](const std::vector<std::string>& units) {
         std::vector<std::string> a = {"merge"};
@@ -114,26 +190,27 @@ TEST(Units, MergeRefusesUnitsThatDoNotMakeOneJob) {
     EXPECT_EQ(merge_err({dir + "/u0", dir + "/u0"}),
               "error: " + dir + "/u0: is unit 0/2, as is " + dir + "/u0\n");
     // Another seed: the recipe differs.
-    expect_ok(run_ov9d_argv(single_args(dir + "/r.json", dir + "/s1",
-                                        {"--unit", "1/2", "--only", "can_001,duck_001", "--seed",
-                                         "9"})),
-              "other seed");
-    EXPECT_EQ(merge_err({dir + "/u0", dir + "/s1"}),
-              "error: " + dir + "/s1: was made with other settings than " + dir +
-                  "/u0 (recipe.seed differs)\n");
+    expect_ok(
+        run_ov9d_argv(single_args(dir + "/r.json", dir + "/s1",
+                                  {"--unit", "1/2", "--only", "can_001,duck_001", "--seed", "9"})),
+        "other seed");
+    EXPECT_EQ(merge_err({dir + "/u0", dir + "/s1"}), "error: " + dir +
+                                                         "/s1: was made with other settings than " +
+                                                         dir + "/u0 (recipe.seed differs)\n");
     // A frame lost (its record gone): the unit is not finished.
     fs::remove_all(dir + "/u1/.ov9d/frames/train/duck_001_000/000004.json");
     EXPECT_EQ(merge_err({dir + "/u0", dir + "/u1"}),
-              "error: " + dir + "/u1: unit 1/2: 1 of its 5 frames are not rendered (first: "
-                                "train/duck_001_000/4); run the unit again, then merge\n");
+              "error: " + dir +
+                  "/u1: unit 1/2: 1 of its 5 frames are not rendered (first: "
+                  "train/duck_001_000/4); run the unit again, then merge\n");
     EXPECT_NE(merge_err({dir + "/nowhere"}).find("is not a unit folder"), std::string::npos);
 }
 
 TEST(Units, PlanCutsBalancedUnitsAndListsTheUnfinished) {
     const std::string dir = make_temp_dir("units_plan");
     write_text(dir + "/r.json", kSingleRecipe);
-    const std::vector<std::string> plan = {"plan",   "single",         "--objects", kObjects,
-                                           "--recipe", dir + "/r.json", "--units",  "3"};
+    const std::vector<std::string> plan = {"plan",     "single",        "--objects", kObjects,
+                                           "--recipe", dir + "/r.json", "--units",   "3"};
     const CliResult r = run_ov9d_argv(plan);
     expect_ok(r, "plan");
     const Json json = parse_json(r.out, "plan");

@@ -38,7 +38,7 @@ job_state() { scontrol show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]
 
 echo "== array of $UNITS units + merge"
 export WORK=$work/run1
-read -r _ _ array _ _ merge < <("$src/examples/slurm/submit.sh")
+read -r _ _ array _ _ merge < <("$src/examples/slurm/submit.sh" | tr -d ,)
 wait_jobs "$array,$merge"
 diff -r "$work/one" "$WORK/dataset" && echo "merged dataset == one-process dataset (diff -r)"
 "$ov9d" check "$WORK/dataset" | tail -1
@@ -50,11 +50,15 @@ array=$(sbatch --parsable --chdir="$WORK" --array=0-$((UNITS - 1)) --export=ALL 
     "$src/examples/slurm/render_single.sbatch")
 merge=$(sbatch --parsable --chdir="$WORK" --dependency=afterok:"$array" \
     --kill-on-invalid-dep=yes --export=ALL "$src/examples/slurm/merge.sbatch")
+running=no
 for _ in $(seq 1 300); do
-    [ "$(job_state "${array}_1")" = RUNNING ] && break
+    [ "$(job_state "${array}_1")" = RUNNING ] && { running=yes; break; }
     sleep 0.2
 done
+[ $running = yes ] || { echo "unit 1 never ran (state '$(job_state "${array}_1")')" >&2; exit 1; }
+sleep 0.5  # into its frames, so the rerun resumes a unit half written
 scancel "${array}_1"
+echo "cancelled unit 1 while RUNNING; its folder held $(find "$WORK/unit_1" -name '*.png' 2>/dev/null | wc -l) PNGs"
 wait_jobs "$array,$merge"
 [ ! -e "$WORK/dataset" ] || { echo "the merge ran although a unit was cancelled" >&2; exit 1; }
 incomplete=$("$ov9d" plan single --objects "$OBJECTS" --recipe "$RECIPE" --units "$UNITS" \

@@ -129,8 +129,8 @@ ChildRun run_checked(const std::vector<std::string>& args, const std::string& lo
     if (r.status != 0) {
         std::string cmd;
         for (const std::string& a : args) cmd += a + " ";
-        throw Error(log, "`" + cmd + "` exited with " + std::to_string(r.status) + ":\n" +
-                             r.output);
+        throw Error(log,
+                    "`" + cmd + "` exited with " + std::to_string(r.status) + ":\n" + r.output);
     }
     return r;
 }
@@ -204,8 +204,8 @@ struct BaseScene {
 // `scenes` scenes of `images` images each, cycling through the base scenes and their frames.
 std::string replicated_dataset(const Options& opt, const std::string& base, int scenes,
                                int images) {
-    const std::string dst = opt.work + "/dataset_" + std::to_string(scenes) + "x" +
-                            std::to_string(images);
+    const std::string dst =
+        opt.work + "/dataset_" + std::to_string(scenes) + "x" + std::to_string(images);
     const std::string sig = "base views " + std::to_string(opt.views) + ", " +
                             std::to_string(scenes) + " scenes × " + std::to_string(images) +
                             " images\n";
@@ -217,7 +217,8 @@ std::string replicated_dataset(const Options& opt, const std::string& base, int 
     to.root = dst;
     std::vector<BaseScene> bases;
     for (const SceneDir& dir : scan_dataset(base).scenes) {
-        BaseScene b{dir, read_scene_camera(from.scene_file(dir.split, dir.name, "scene_camera.json")),
+        BaseScene b{dir,
+                    read_scene_camera(from.scene_file(dir.split, dir.name, "scene_camera.json")),
                     read_scene_gt(from.scene_file(dir.split, dir.name, "scene_gt.json")),
                     read_scene_gt_info(from.scene_file(dir.split, dir.name, "scene_gt_info.json")),
                     {}};
@@ -225,8 +226,8 @@ std::string replicated_dataset(const Options& opt, const std::string& base, int 
         bases.push_back(std::move(b));
     }
     fs::create_directories(dst);
-    for (const char* f : {"camera.json", "class_list.json", "objects.json",
-                          "models_info_with_symmetry.json"})
+    for (const char* f :
+         {"camera.json", "class_list.json", "objects.json", "models_info_with_symmetry.json"})
         if (fs::exists(fs::path(base) / f)) link_into(base + "/" + f, dst + "/" + f);
     for (const auto& e : fs::directory_iterator(from.models_dir()))
         link_into(e.path().string(), (fs::path(to.models_dir()) / e.path().filename()).string());
@@ -264,8 +265,8 @@ std::string replicated_dataset(const Options& opt, const std::string& base, int 
         write_scene_gt_info(to.scene_file(split, name, "scene_gt_info.json"), info);
     }
     write_marker(dst, sig);
-    std::printf("replicated %d scenes × %d images into %s in %.1f s\n", scenes, images,
-                dst.c_str(), seconds_since(t0));
+    std::printf("replicated %d scenes × %d images into %s in %.1f s\n", scenes, images, dst.c_str(),
+                seconds_since(t0));
     return dst;
 }
 
@@ -358,9 +359,9 @@ Row time_tar(const Options& opt, const std::string& root, const std::vector<std:
     auto once = [&] {
         remove_and_sync(archive);
         const Clock::time_point t0 = Clock::now();
-        const ChildRun r = run_checked({opt.tar, "-cf", archive, "--hard-dereference", "-C", root,
-                                        "-T", list},
-                                       opt.work + "/logs/tar.log");
+        const ChildRun r =
+            run_checked({opt.tar, "-cf", archive, "--hard-dereference", "-C", root, "-T", list},
+                        opt.work + "/logs/tar.log");
         if (with_fsync) fsync_file(archive);
         const double dt = seconds_since(t0);
         row.peak_rss_mib = r.peak_rss_mib;
@@ -420,16 +421,16 @@ struct MemoryRow {
 void parse_counts(const std::string& output, long long* images, long long* samples) {
     const size_t at = output.rfind("shard: ");
     if (at == std::string::npos ||
-        std::sscanf(output.c_str() + at, "shard: %lld images \xe2\x86\x92 %lld", images,
-                    samples) != 2)
+        std::sscanf(output.c_str() + at, "shard: %lld images \xe2\x86\x92 %lld", images, samples) !=
+            2)
         throw Error("ov9d shard", "no summary line in its output:\n" + output);
 }
 
 MemoryRow memory_run(const Options& opt, const std::string& dataset, const std::string& label,
                      const std::string& mode, const std::vector<std::string>& extra) {
     const std::string out = opt.work + "/out_cli";
-    std::vector<std::string> args = {opt.ov9d, "shard", "--dataset", dataset, "--out", out,
-                                     "--jobs", std::to_string(opt.jobs)};
+    std::vector<std::string> args = {opt.ov9d, "shard", "--dataset", dataset,
+                                     "--out",  out,     "--jobs",    std::to_string(opt.jobs)};
     args.insert(args.end(), extra.begin(), extra.end());
     remove_and_sync(out);
     const OthersLoad others;
@@ -475,8 +476,9 @@ struct BreakdownImage {
 std::vector<Stage> breakdown_image(const Options& opt, const std::string& dataset,
                                    double* sample_bytes) {
     SampleSource source;
-    source.layout.root = dataset;
-    const CameraJson camera = read_camera_json(source.layout.camera_json());
+    DatasetLayout L;
+    L.root = dataset;
+    const CameraJson camera = read_camera_json(L.camera_json());
     source.width = camera.width;
     source.height = camera.height;
     const DatasetObjects objects = read_dataset_objects(dataset);
@@ -486,13 +488,11 @@ std::vector<Stage> breakdown_image(const Options& opt, const std::string& datase
     const std::vector<SceneDir> dirs = scan_dataset(dataset).scenes;
     const int per_scene = std::max(1, opt.breakdown_images / int(dirs.size()));
     for (const SceneDir& dir : dirs) {
-        auto scene =
-            std::make_shared<const SceneData>(read_scene_data(source.layout, dir.split, dir.name));
+        auto scene = std::make_shared<const SceneData>(read_scene_data(L, dir.split, dir.name));
         for (size_t k = 0; k < scene->im_ids.size() && int(k) < per_scene; ++k)
             images.push_back({scene, scene->im_ids[k]});
     }
     const int n = int(images.size());
-    const DatasetLayout& L = source.layout;
     auto file = [&](int i, const char* what) {
         const SceneData& s = *images[i].scene;
         const int id = images[i].im_id;
@@ -514,12 +514,14 @@ std::vector<Stage> breakdown_image(const Options& opt, const std::string& datase
             same += read_file(L.mask_path(s.split, s.name, "mask", images[i].im_id, int(g))) ==
                     read_file(L.mask_path(s.split, s.name, "mask_visib", images[i].im_id, int(g)));
     }
-    std::printf("\nmask_visib PNG byte-identical to mask PNG for %d of %d instances\n", same, pairs);
+    std::printf("\nmask_visib PNG byte-identical to mask PNG for %d of %d instances\n", same,
+                pairs);
 
     std::vector<Stage> stages;
     std::size_t sink = 0;
     stages.push_back({"read rgb + depth + nocs files (bytes)", us_per_item(n, [&](int i) {
-                          for (const char* w : {"rgb", "depth", "nocs"}) sink += read_file(file(i, w)).size();
+                          for (const char* w : {"rgb", "depth", "nocs"})
+                              sink += read_file(file(i, w)).size();
                       })});
     stages.push_back({"read the 2 mask PNG files (bytes)", us_per_item(n, [&](int i) {
                           masks(i, [&](const std::string& p) { sink += read_file(p).size(); });
@@ -530,24 +532,29 @@ std::vector<Stage> breakdown_image(const Options& opt, const std::string& datase
         masks(i, [&](const std::string& p) { sink += read_mask_png(p).pixels.size(); });
     });
     const double decode_rle_us = us_per_item(n, [&](int i) {
-        masks(i, [&](const std::string& p) { sink += encode_mask_rle(read_mask_png(p)).counts.size(); });
+        masks(i, [&](const std::string& p) {
+            sink += encode_mask_rle(read_mask_png(p)).counts.size();
+        });
     });
     stages.push_back({"decode the 2 mask PNGs (read_mask_png)", decode_us});
     stages.push_back({"RLE-encode the 2 masks (encode_mask_rle; decode + RLE − decode)",
                       decode_rle_us - decode_us});
     std::vector<std::vector<MaskRle>> rles(n);
     for (int i = 0; i < n; ++i)
-        masks(i, [&](const std::string& p) { rles[i].push_back(encode_mask_rle(read_mask_png(p))); });
-    stages.push_back({"RLE → JSON text, 2 masks (to_json + dump_bop_json)", us_per_item(n, [&](int i) {
-                          for (const MaskRle& rle : rles[i])
-                              sink += dump_bop_json(Json{{"0", to_json(rle)}}).size();
-                      })});
+        masks(i,
+              [&](const std::string& p) { rles[i].push_back(encode_mask_rle(read_mask_png(p))); });
+    stages.push_back(
+        {"RLE → JSON text, 2 masks (to_json + dump_bop_json)", us_per_item(n, [&](int i) {
+             for (const MaskRle& rle : rles[i])
+                 sink += dump_bop_json(Json{{"0", to_json(rle)}}).size();
+         })});
     std::vector<ShardSample> samples;
-    for (int i = 0; i < n; ++i) samples.push_back(image_sample(source, *images[i].scene, images[i].im_id));
-    stages.push_back({"whole image_sample() (all of the above + JSON members)",
-                      us_per_item(n, [&](int i) {
-                          sink += image_sample(source, *images[i].scene, images[i].im_id).members.size();
-                      })});
+    for (int i = 0; i < n; ++i)
+        samples.push_back(image_sample(source, *images[i].scene, images[i].im_id));
+    stages.push_back(
+        {"whole image_sample() (all of the above + JSON members)", us_per_item(n, [&](int i) {
+             sink += image_sample(source, *images[i].scene, images[i].im_id).members.size();
+         })});
     double bytes = 0;
     for (const ShardSample& s : samples) bytes += double(s.tar_bytes());
     *sample_bytes = bytes / n;
@@ -581,7 +588,6 @@ std::vector<Stage> breakdown_instance(const Options& opt, const std::string& dat
     DatasetLayout L;
     L.root = dataset;
     SampleSource source;
-    source.layout = L;
     const CameraJson camera = read_camera_json(L.camera_json());
     source.width = camera.width;
     source.height = camera.height;
@@ -631,19 +637,21 @@ std::vector<Stage> breakdown_instance(const Options& opt, const std::string& dat
     }
     std::size_t sink = 0;
     std::vector<Stage> stages;
-    stages.push_back({"decode rgb JPEG (read_rgb_image)",
-                      us_per_item(n, [&](int i) { sink += read_rgb_image(path(i, "rgb")).pixels.size(); })});
+    stages.push_back({"decode rgb JPEG (read_rgb_image)", us_per_item(n, [&](int i) {
+                          sink += read_rgb_image(path(i, "rgb")).pixels.size();
+                      })});
     stages.push_back({"decode depth PNG", us_per_item(n, [&](int i) {
                           sink += read_depth_png(path(i, "depth")).pixels.size();
                       })});
     stages.push_back({"decode NOCS PNG (16-bit RGB)", us_per_item(n, [&](int i) {
                           sink += read_nocs_png(path(i, "nocs")).pixels.size();
                       })});
-    stages.push_back({"crop rgb (bilinear) + depth + NOCS (nearest) to 480²", us_per_item(n, [&](int i) {
-                          sink += crop_bilinear(rgb[i], box(i), side).pixels.size();
-                          sink += crop_nearest(depth[i], box(i), side).pixels.size();
-                          sink += crop_nearest(nocs[i], box(i), side).pixels.size();
-                      })});
+    stages.push_back(
+        {"crop rgb (bilinear) + depth + NOCS (nearest) to 480²", us_per_item(n, [&](int i) {
+             sink += crop_bilinear(rgb[i], box(i), side).pixels.size();
+             sink += crop_nearest(depth[i], box(i), side).pixels.size();
+             sink += crop_nearest(nocs[i], box(i), side).pixels.size();
+         })});
     stages.push_back({"encode rgb crop PNG", us_per_item(n, [&](int i) {
                           sink += encode_png_fast(crgb[i], "rgb", "bench").size();
                       })});
@@ -653,32 +661,36 @@ std::vector<Stage> breakdown_instance(const Options& opt, const std::string& dat
     stages.push_back({"encode NOCS crop PNG", us_per_item(n, [&](int i) {
                           sink += encode_png_fast(cnocs[i], "nocs", "bench").size();
                       })});
-    stages.push_back({"2 masks: decode + crop + RLE + JSON", us_per_item(n, [&](int i) {
-                          const SceneData& s = *images[i].scene;
-                          for (const char* folder : {"mask", "mask_visib"}) {
-                              const MaskImage m = crop_nearest(
-                                  read_mask_png(L.mask_path(s.split, s.name, folder, images[i].im_id, 0)),
-                                  box(i), side);
-                              sink += dump_bop_json(Json{{"0", to_json(encode_mask_rle(m))}}).size();
-                          }
-                      })});
-    stages.push_back({"whole instance_samples()", us_per_item(n, [&](int i) {
-                          sink += instance_samples(source, *images[i].scene, images[i].im_id, crop).size();
-                      })});
+    stages.push_back(
+        {"2 masks: decode + crop + RLE + JSON", us_per_item(n, [&](int i) {
+             const SceneData& s = *images[i].scene;
+             for (const char* folder : {"mask", "mask_visib"}) {
+                 const MaskImage m = crop_nearest(
+                     read_mask_png(L.mask_path(s.split, s.name, folder, images[i].im_id, 0)),
+                     box(i), side);
+                 sink += dump_bop_json(Json{{"0", to_json(encode_mask_rle(m))}}).size();
+             }
+         })});
+    stages.push_back(
+        {"whole instance_samples()", us_per_item(n, [&](int i) {
+             sink += instance_samples(source, *images[i].scene, images[i].im_id, crop).size();
+         })});
     g_sink = g_sink + sink;
     return stages;
 }
 
-std::string mb(std::uint64_t bytes) { return fmt(bytes / kMB, 4); }
+std::string mb(std::uint64_t bytes) {
+    return fmt(bytes / kMB, 4);
+}
 
 void print_rows(const std::vector<Row>& rows) {
-    Table table({"mode", "images", "samples", "MB read", "MB written", "s (median)",
-                 "s (min–max)", "images/s", "MB/s written", "peak RSS MiB", "others %"});
+    Table table({"mode", "images", "samples", "MB read", "MB written", "s (median)", "s (min–max)",
+                 "images/s", "MB/s written", "peak RSS MiB", "others %"});
     for (const Row& r : rows) {
         const auto [lo, hi] = std::minmax_element(r.times.seconds.begin(), r.times.seconds.end());
-        table.add({r.mode, r.images ? std::to_string(r.images) : "", r.samples ? std::to_string(r.samples) : "",
-                   r.read ? mb(r.read) : "", mb(r.written), fmt(r.times.median(), 3),
-                   fmt(*lo, 3) + "–" + fmt(*hi, 3),
+        table.add({r.mode, r.images ? std::to_string(r.images) : "",
+                   r.samples ? std::to_string(r.samples) : "", r.read ? mb(r.read) : "",
+                   mb(r.written), fmt(r.times.median(), 3), fmt(*lo, 3) + "–" + fmt(*hi, 3),
                    r.images ? fmt(r.images / r.times.median(), 4) : "", fmt(r.mb_per_s(), 3),
                    r.peak_rss_mib >= 0 ? fmt(r.peak_rss_mib, 4) : "", fmt(r.others_pct, 2)});
         print_bench_line("shard", {{"mode", "\"" + r.mode + "\""},
@@ -718,10 +730,11 @@ int run(Options opt) {
     const std::uint64_t data_read = files_bytes(data, files);
     const std::uint64_t inst_read = files_bytes(inst, inst_files);
     const long long data_images = (long long)opt.scenes * opt.scene_images;
-    std::printf("dataset: %s, %lld images, %.1f MB of image files and scene JSON (%.1f kB per "
-                "image; %zu distinct frames, hard-linked)\n",
-                data.c_str(), data_images, data_read / kMB, data_read / 1e3 / data_images,
-                size_t(scan_dataset(base).images));
+    std::printf(
+        "dataset: %s, %lld images, %.1f MB of image files and scene JSON (%.1f kB per "
+        "image; %zu distinct frames, hard-linked)\n",
+        data.c_str(), data_images, data_read / kMB, data_read / 1e3 / data_images,
+        size_t(scan_dataset(base).images));
 
     // Memory first: its rows also give the throughput table's peak RSS.
     std::vector<MemoryRow> memory;
@@ -734,8 +747,8 @@ int run(Options opt) {
         };
         {
             const ChildRun v = run_checked({opt.ov9d, "--version"}, opt.work + "/logs/version.log");
-            memory.push_back({"-", "ov9d --version (libraries alone)", 0, 0, 0, v.seconds,
-                              v.peak_rss_mib, 0});
+            memory.push_back(
+                {"-", "ov9d --version (libraries alone)", 0, 0, 0, v.seconds, v.peak_rss_mib, 0});
         }
         for (const auto& [ds, scenes] : {std::pair{data, opt.scenes}, std::pair{big, big_scenes}}) {
             memory.push_back(memory_run(opt, ds, label(scenes), "image, dataset order", {}));
@@ -761,28 +774,31 @@ int run(Options opt) {
 
     std::vector<Row> rows;
     rows.push_back(time_shard(opt, data, SampleKind::Image, data_read));
-    rows.back().peak_rss_mib = cli_rss(std::to_string(opt.scenes) + " scenes × " +
-                                           std::to_string(opt.scene_images),
-                                       "image, dataset order");
+    rows.back().peak_rss_mib =
+        cli_rss(std::to_string(opt.scenes) + " scenes × " + std::to_string(opt.scene_images),
+                "image, dataset order");
     rows.push_back(time_tar(opt, data, files, true, data_images));
     rows.push_back(time_tar(opt, data, files, false, data_images));
     rows.push_back(time_disk(opt, rows[0].written));
     rows.push_back(time_shard(opt, inst, SampleKind::Instance, inst_read));
-    rows.back().peak_rss_mib = cli_rss(std::to_string(opt.instance_scenes) + " scenes × " +
-                                           std::to_string(opt.scene_images),
-                                       "instance, dataset order");
-    rows.push_back(time_tar(opt, inst, inst_files, true, (long long)opt.instance_scenes * opt.scene_images));
+    rows.back().peak_rss_mib = cli_rss(
+        std::to_string(opt.instance_scenes) + " scenes × " + std::to_string(opt.scene_images),
+        "instance, dataset order");
+    rows.push_back(
+        time_tar(opt, inst, inst_files, true, (long long)opt.instance_scenes * opt.scene_images));
     rows.back().mode = "tar -cf + fsync, the instance dataset";
 
-    std::printf("\nThroughput (warm page cache, --jobs %d, median of %d runs after an untimed one; "
-                "MB = 10^6 bytes; peak RSS of the `ov9d shard` command on the same dataset, "
-                "and of tar):\n",
-                opt.jobs, opt.runs);
+    std::printf(
+        "\nThroughput (warm page cache, --jobs %d, median of %d runs after an untimed one; "
+        "MB = 10^6 bytes; peak RSS of the `ov9d shard` command on the same dataset, "
+        "and of tar):\n",
+        opt.jobs, opt.runs);
     print_rows(rows);
 
     if (!memory.empty()) {
-        std::printf("Peak memory of the `ov9d shard` command (child process, wait4 ru_maxrss; one "
-                    "run each):\n");
+        std::printf(
+            "Peak memory of the `ov9d shard` command (child process, wait4 ru_maxrss; one "
+            "run each):\n");
         Table table({"dataset", "mode", "images", "samples", "MB written", "s", "MB/s",
                      "peak RSS MiB", "others %"});
         for (const MemoryRow& m : memory) {
@@ -807,17 +823,19 @@ int run(Options opt) {
         const OthersLoad others;
         const std::vector<Stage> image_stages = breakdown_image(opt, data, &sample_bytes);
         const std::vector<Stage> instance_stages = breakdown_instance(opt, inst);
-        std::printf("Where the time goes, one thread, warm cache (µs per image; an image sample "
-                    "is %.1f kB in the shard; other processes used %.0f%% of the CPUs "
-                    "meanwhile):\n",
-                    sample_bytes / 1e3, others.percent());
+        std::printf(
+            "Where the time goes, one thread, warm cache (µs per image; an image sample "
+            "is %.1f kB in the shard; other processes used %.0f%% of the CPUs "
+            "meanwhile):\n",
+            sample_bytes / 1e3, others.percent());
         for (const auto* stages : {&image_stages, &instance_stages}) {
             const bool image = stages == &image_stages;
             double whole = 0;
             for (const Stage& s : *stages)
                 if (s.name.rfind("whole ", 0) == 0) whole = s.us_per_image;
-            std::vector<std::string> header = {image ? "image sample stage" : "instance sample stage",
-                                               "µs per image", "% of the whole sample"};
+            std::vector<std::string> header = {
+                image ? "image sample stage" : "instance sample stage", "µs per image",
+                "% of the whole sample"};
             if (image) header.push_back("MB/s if alone on 1 core");
             Table table(header);
             for (const Stage& s : *stages) {
@@ -842,8 +860,9 @@ int run(Options opt) {
 int main(int argc, char** argv) {
     using namespace ov9d::bench;
     Options opt;
-    CLI::App app("bench_shard: `ov9d shard` MB/s from a warm cache, peak memory at two dataset "
-                 "sizes, against tar of the same files");
+    CLI::App app(
+        "bench_shard: `ov9d shard` MB/s from a warm cache, peak memory at two dataset "
+        "sizes, against tar of the same files");
     app.add_option("--work", opt.work, "folder for the datasets (kept and reused) and outputs");
     app.add_option("--ov9d", opt.ov9d, "the ov9d command line (default: this build's)");
     app.add_option("--tar", opt.tar, "GNU tar");

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "commands.h"
+#include "ov9d/core/error.h"
 #include "ov9d/core/progress.h"
 #include "ov9d/core/stopwatch.h"
+#include "ov9d/generate/merge_units.h"
 #include "ov9d/shard/shard_dataset.h"
 
 namespace ov9d::cli {
@@ -20,6 +22,11 @@ struct ShardCommandOptions {
 
 int shard_command(ShardCommandOptions& opt) {
     ShardSettings s = opt.settings;
+    if (s.dataset.empty() == s.units.empty())
+        throw Error("",
+                    "give the dataset: --dataset DIR, or the work units of one job: --units "
+                    "DIR...");
+    if (!s.units.empty()) s.units = check_units(s.units);
     s.samples = parse_sample_kind(opt.samples);
     s.order.seed = opt.seed;
     std::optional<Progress> progress;
@@ -66,10 +73,15 @@ void add_shard_command(CLI::App& app, Action* action) {
         "      --splits /tmp/splits.json --split train --shuffle-seed 1 --max-count 500\n"
         "  ov9d shard --dataset /tmp/oo3d9d_multi --samples instance --out /tmp/crops \\\n"
         "      --max-bytes 1000000000\n"
+        "  ov9d shard --units /scratch/job/unit_0 /scratch/job/unit_1 --out /tmp/shards\n"
         "  ov9d check /tmp/shards                     verify the shards\n"
         "  python3 -c \"import tarfile; print(tarfile.open('/tmp/shards/shard-000000.tar')"
         ".getnames()[:9])\"");
-    cmd->add_option("--dataset", opt->settings.dataset, "dataset root (BOP layout)")->required();
+    cmd->add_option("--dataset", opt->settings.dataset, "dataset root (BOP layout)");
+    cmd->add_option("--units", opt->settings.units,
+                    "instead of --dataset: the unit folders of one `render --unit i/N` job, "
+                    "read in place (no merge); the shards are those of their merged dataset")
+        ->expected(1, -1);
     cmd->add_option("--out", opt->settings.out, "folder of the shards")->required();
     cmd->add_option("--split", opt->settings.split,
                     "with --splits: which of its splits (train, test_unseen_category, "

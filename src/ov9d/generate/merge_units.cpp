@@ -215,23 +215,35 @@ std::vector<ContactSheetSource> contact_rows(const std::vector<Unit>& units) {
     return rows;
 }
 
-}  // namespace
-
-MergeReport merge_units(const std::vector<std::string>& unit_dirs, const std::string& out,
-                        bool force) {
+// The units in unit order, checked to make one job with every frame rendered.
+std::vector<Unit> read_checked_units(const std::vector<std::string>& unit_dirs) {
     if (unit_dirs.empty()) throw Error("", "no unit folders given");
     std::vector<Unit> units;
-    for (const std::string& dir : unit_dirs) {
-        std::error_code ec;
-        if (fs::exists(out, ec) && fs::exists(dir, ec) && fs::equivalent(dir, out, ec))
-            throw Error(out, "is one of the units; merge into another folder");
-        units.push_back(read_unit(dir));
-    }
+    for (const std::string& dir : unit_dirs) units.push_back(read_unit(dir));
     std::sort(units.begin(), units.end(), [](const Unit& a, const Unit& b) {
         return a.record.unit.index < b.record.unit.index;
     });
     check_units_agree(units);
     check_frames(units);
+    return units;
+}
+
+}  // namespace
+
+std::vector<std::string> check_units(const std::vector<std::string>& unit_dirs) {
+    std::vector<std::string> roots;
+    for (const Unit& u : read_checked_units(unit_dirs)) roots.push_back(u.layout.root);
+    return roots;
+}
+
+MergeReport merge_units(const std::vector<std::string>& unit_dirs, const std::string& out,
+                        bool force) {
+    for (const std::string& dir : unit_dirs) {
+        std::error_code ec;
+        if (fs::exists(out, ec) && fs::exists(dir, ec) && fs::equivalent(dir, out, ec))
+            throw Error(out, "is one of the units; merge into another folder");
+    }
+    const std::vector<Unit> units = read_checked_units(unit_dirs);
 
     DatasetLayout layout;
     layout.root = out;

@@ -24,4 +24,9 @@ struct MergeReport {
 MergeReport merge_units(const std::vector<std::string>& unit_dirs, const std::string& out,
                         bool force);
 
+// The checks merge_units makes before writing, for readers that take the units in place
+// (`ov9d shard --units`): returns the folders in unit order, or throws ov9d::Error as
+// merge_units does.
+std::vector<std::string> check_units(const std::vector<std::string>& unit_dirs);
+
 }  // namespace ov9d

@@ -49,27 +49,40 @@ const ShardObject& DatasetObjects::at(int obj_id) const {
 }
 
 DatasetObjects read_dataset_objects(const std::string& root) {
-    DatasetLayout layout;
-    layout.root = root;
+    return read_dataset_objects(std::vector<std::string>{root});
+}
+
+DatasetObjects read_dataset_objects(const std::vector<std::string>& roots) {
+    if (roots.empty()) throw Error("", "no dataset folder given");
     DatasetObjects objects;
-    objects.models_info_path = layout.models_info_json();
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(objects.models_info_path, ec))
-        throw Error(objects.models_info_path,
-                    "missing: shards carry each instance's size and symmetries from it");
-    const std::map<int, std::string> categories = read_object_categories(root);
-    const std::map<int, std::string> names = read_object_names(layout);
-    for (const auto& [obj_id, info] : read_models_info(objects.models_info_path)) {
-        ShardObject& o = objects.by_id[obj_id];
-        o.info = info;
-        o.info.obj_id = obj_id;
-        const auto c = categories.find(obj_id);
-        if (c != categories.end()) o.info.category = c->second;
-        const auto n = names.find(obj_id);
-        if (n != names.end()) o.info.name = n->second;
+    for (const std::string& root : roots) {
+        DatasetLayout layout;
+        layout.root = root;
+        const std::string models_info = layout.models_info_json();
+        if (objects.models_info_path.empty()) objects.models_info_path = models_info;
+        if (!std::filesystem::is_regular_file(models_info, ec))
+            throw Error(models_info,
+                        "missing: shards carry each instance's size and symmetries "
+                        "from it");
+        const std::map<int, std::string> categories = read_object_categories(root);
+        const std::map<int, std::string> names = read_object_names(layout);
+        for (const auto& [obj_id, info] : read_models_info(models_info)) {
+            const auto [it, fresh] = objects.by_id.emplace(obj_id, ShardObject{});
+            if (!fresh) continue;  // the first root's record
+            ShardObject& o = it->second;
+            o.info = info;
+            o.info.obj_id = obj_id;
+            const auto c = categories.find(obj_id);
+            if (c != categories.end()) o.info.category = c->second;
+            const auto n = names.find(obj_id);
+            if (n != names.end()) o.info.name = n->second;
+        }
     }
-    if (std::filesystem::is_regular_file(layout.class_list_json(), ec)) {
-        objects.class_list = read_class_list(layout.class_list_json());
+    DatasetLayout first;
+    first.root = roots.front();
+    if (std::filesystem::is_regular_file(first.class_list_json(), ec)) {
+        objects.class_list = read_class_list(first.class_list_json());
     } else {
         std::set<std::string> names;
         for (const auto& [id, o] : objects.by_id)

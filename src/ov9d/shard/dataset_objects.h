@@ -28,5 +28,8 @@ struct DatasetObjects {
 // when present; without class_list.json the classes are the categories sorted by name). Throws
 // ov9d::Error naming the file that is missing or malformed.
 DatasetObjects read_dataset_objects(const std::string& root);
+// The same over the work units of one job: their objects' union (an object in several units
+// has the same record in each), class_list.json from the first.
+DatasetObjects read_dataset_objects(const std::vector<std::string>& roots);
 
 }  // namespace ov9d

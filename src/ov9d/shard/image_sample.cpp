@@ -29,7 +29,7 @@ std::pair<ShardMember, ShardMember> masks_members(const SampleSource& source,
     };
     for (size_t g = 0; g < n; ++g) {
         const std::string key = std::to_string(g);
-        const DatasetLayout& layout = source.layout;
+        const DatasetLayout& layout = scene.layout(im_id);
         const std::string path = layout.mask_path(scene.split, scene.name, "mask", im_id, int(g));
         const std::string visib_path =
             layout.mask_path(scene.split, scene.name, "mask_visib", im_id, int(g));
@@ -74,7 +74,7 @@ Json gt9d_entry(const SceneGtInstance& instance, const ShardObject& object) {
 ShardSample image_sample(const SampleSource& source, const SceneData& scene, int im_id) {
     ShardSample sample;
     sample.key = image_sample_key(scene.name, im_id);
-    const DatasetLayout& layout = source.layout;
+    const DatasetLayout& layout = scene.layout(im_id);
     const std::string rgb = find_rgb_path(layout, scene.split, scene.name, im_id);
     if (rgb.empty())
         throw Error(layout.rgb_path(scene.split, scene.name, im_id),

@@ -13,8 +13,8 @@
 
 namespace ov9d {
 
+// What every sample of a dataset shares; the files of an image are at its scene's layout(im_id).
 struct SampleSource {
-    DatasetLayout layout;
     const DatasetObjects* objects = nullptr;
     int width = 0, height = 0;  // the images' size, from camera.json
 };

@@ -29,10 +29,10 @@ void FinishedShards::consume(const std::string& expected) {
     ++samples_;
 }
 
-ImageStream::ImageStream(const DatasetLayout& layout, std::vector<SceneDir> scenes,
+ImageStream::ImageStream(std::vector<DatasetLayout> roots, std::vector<SceneDir> scenes,
                          const SampleOrderSettings& order, const SplitFilter& filter,
                          SampleKeys keys, FinishedShards* finished)
-    : layout_(layout),
+    : roots_(std::move(roots)),
       scenes_(std::move(scenes)),
       order_(order),
       filter_(filter),
@@ -48,7 +48,7 @@ void ImageStream::load_window(size_t w) {
     tbb::parallel_for(size_t(0), windows_[w].size(), [&](size_t i) {
         const SceneDir& dir = scenes_[windows_[w][i]];
         window_scenes_[i] =
-            std::make_shared<const SceneData>(read_scene_data(layout_, dir.split, dir.name));
+            std::make_shared<const SceneData>(read_scene_data(roots_, dir.split, dir.name));
     });
     std::vector<std::pair<size_t, int>> images;
     for (size_t i = 0; i < window_scenes_.size(); ++i)

@@ -51,7 +51,8 @@ using SampleKeys = std::function<std::vector<std::string>(
 
 class ImageStream {
   public:
-    ImageStream(const DatasetLayout& layout, std::vector<SceneDir> scenes,
+    // `roots`: the dataset, or the work units of one job (scene_data.h).
+    ImageStream(std::vector<DatasetLayout> roots, std::vector<SceneDir> scenes,
                 const SampleOrderSettings& order, const SplitFilter& filter, SampleKeys keys,
                 FinishedShards* finished);
 
@@ -65,7 +66,7 @@ class ImageStream {
   private:
     void load_window(size_t w);
 
-    const DatasetLayout& layout_;
+    std::vector<DatasetLayout> roots_;
     std::vector<SceneDir> scenes_;
     std::vector<std::vector<size_t>> windows_;
     SampleOrderSettings order_;

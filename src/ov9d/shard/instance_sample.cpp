@@ -27,7 +27,7 @@ ShardMember png_member(const char* suffix, const Image<T>& image, const std::str
 ShardMember crop_masks_member(const SampleSource& source, const SceneData& scene, int im_id,
                               int gt_index, const CropBox& box, int out_size, const char* folder) {
     const std::string path =
-        source.layout.mask_path(scene.split, scene.name, folder, im_id, gt_index);
+        scene.layout(im_id).mask_path(scene.split, scene.name, folder, im_id, gt_index);
     const MaskImage crop = crop_nearest(read_mask_png(path), box, out_size);
     return json_member(std::string(folder) + ".json", Json{{"0", to_json(encode_mask_rle(crop))}});
 }
@@ -40,7 +40,7 @@ struct FrameImages {
 };
 
 FrameImages read_frame_images(const SampleSource& source, const SceneData& scene, int im_id) {
-    const DatasetLayout& layout = source.layout;
+    const DatasetLayout& layout = scene.layout(im_id);
     const std::string rgb = find_rgb_path(layout, scene.split, scene.name, im_id);
     if (rgb.empty())
         throw Error(layout.rgb_path(scene.split, scene.name, im_id),

@@ -45,11 +45,33 @@ namespace {
 
 // The scenes to shard: the split folder asked for (when no splits.json chooses), each scene's
 // name fit for keys and unique, since keys carry the scene name only.
+std::vector<std::string> dataset_roots(const ShardSettings& s) {
+    return s.units.empty() ? std::vector<std::string>{s.dataset} : s.units;
+}
+
+// Every root's scenes, a scene several units share once, with their images counted together,
+// in the order of one dataset's scan.
+std::vector<SceneDir> scenes_of_roots(const std::vector<std::string>& roots) {
+    std::map<std::pair<std::string, std::string>, SceneDir> scenes;
+    for (const std::string& root : roots)
+        for (const SceneDir& scene : scan_dataset(root).scenes) {
+            const auto [it, fresh] = scenes.emplace(std::make_pair(scene.split, scene.name), scene);
+            if (fresh) continue;
+            it->second.images += scene.images;
+            it->second.instances += scene.instances;
+        }
+    std::vector<SceneDir> list;
+    for (auto& [key, scene] : scenes) list.push_back(std::move(scene));
+    return list;
+}
+
+// The scenes to shard: the split folder asked for (when no splits.json chooses), each scene's
+// name fit for keys and unique, since keys carry the scene name only.
 std::vector<SceneDir> selected_scenes(const ShardSettings& s) {
-    const DatasetSummary summary = scan_dataset(s.dataset);
+    const std::string where = dataset_roots(s).front();
     std::vector<SceneDir> scenes;
     std::set<std::string> folders;
-    for (const SceneDir& scene : summary.scenes) {
+    for (const SceneDir& scene : scenes_of_roots(dataset_roots(s))) {
         folders.insert(scene.split);
         if (s.splits.empty() && !s.split.empty() && scene.split != s.split) continue;
         scenes.push_back(scene);
@@ -57,17 +79,17 @@ std::vector<SceneDir> selected_scenes(const ShardSettings& s) {
     if (scenes.empty()) {
         std::string names;
         for (const std::string& f : folders) names += (names.empty() ? "" : ", ") + f;
-        throw Error(s.dataset, "no split folder \"" + s.split + "\"; it has: " + names);
+        throw Error(where, "no split folder \"" + s.split + "\"; it has: " + names);
     }
     std::map<std::string, std::string> folder_of;
     for (const SceneDir& scene : scenes) {
         check_scene_name_for_keys(scene.name);
         const auto [it, fresh] = folder_of.emplace(scene.name, scene.split);
         if (!fresh)
-            throw Error(s.dataset, "scene " + scene.name + " is in split folders \"" + it->second +
-                                       "\" and \"" + scene.split +
-                                       "\": sample keys name the scene only; shard one folder "
-                                       "at a time with --split");
+            throw Error(where, "scene " + scene.name + " is in split folders \"" + it->second +
+                                   "\" and \"" + scene.split +
+                                   "\": sample keys name the scene only; shard one folder "
+                                   "at a time with --split");
     }
     return scenes;
 }
@@ -137,12 +159,16 @@ void run_pipeline(const ShardSettings& s, const SampleSource& source, ImageStrea
 ShardReport shard_dataset(const ShardSettings& s) {
     check_settings(s);
     const std::vector<SceneDir> scenes = selected_scenes(s);
+    std::vector<DatasetLayout> roots;
+    for (const std::string& root : dataset_roots(s)) {
+        roots.emplace_back();
+        roots.back().root = root;
+    }
     SampleSource source;
-    source.layout.root = s.dataset;
-    const CameraJson camera = read_camera_json(source.layout.camera_json());
+    const CameraJson camera = read_camera_json(roots.front().camera_json());
     source.width = camera.width;
     source.height = camera.height;
-    const DatasetObjects objects = read_dataset_objects(s.dataset);
+    const DatasetObjects objects = read_dataset_objects(dataset_roots(s));
     source.objects = &objects;
     const SplitFilter filter = make_split_filter(s.splits, s.split, objects);
 
@@ -163,7 +189,7 @@ ShardReport shard_dataset(const ShardSettings& s) {
                    ? std::vector<std::string>{image_sample_key(scene.name, im_id)}
                    : instance_sample_keys(scene, im_id, s.crop, skipped);
     };
-    ImageStream stream(source.layout, scenes, s.order, filter, keys, &finished);
+    ImageStream stream(roots, scenes, s.order, filter, keys, &finished);
     ShardSequence sequence(s.out, kept, s.max_count, s.max_bytes);
     run_pipeline(s, source, &stream, &sequence);
     if (!finished.exhausted())

@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "ov9d/shard/instance_crop.h"
 #include "ov9d/shard/sample_order.h"
@@ -26,6 +27,10 @@ SampleKind parse_sample_kind(const std::string& name);  // throws ov9d::Error
 
 struct ShardSettings {
     std::string dataset, out;
+    // Instead of `dataset`: the work units of one job (`render --unit i/N`), read in place as
+    // the dataset their merge would be, so the shards are those of the merged dataset. The
+    // caller checks that they belong together and are finished (merge_units.h: check_units).
+    std::vector<std::string> units;
     // With `splits`: one split of that splits.json ("train", …). Without: one split folder of
     // the dataset ("train", "train_pbr"); "" takes every folder.
     std::string split;
