@@ -53,9 +53,17 @@ done
 echo
 # Multi-object scenes: the example objects (5-20 a scene, repeated) dropped into a textured
 # room, settled by physics, seen by 3 cameras each (BlenderProc's BOP recipe, smaller images).
-"$ov9d" render multi --objects "$root/examples/objects" \
-    --recipe "$root/examples/oo3d9d_multi_demo.json" --annotations "$root/annotations" \
-    --out "$out/oo3d9d_multi" --force
+# Rendered as 2 work units, one scene each, as two Slurm array tasks would (examples/slurm/),
+# then merged into the dataset one process would have written.
+"$ov9d" plan multi --objects "$root/examples/objects" \
+    --recipe "$root/examples/oo3d9d_multi_demo.json" --units 2
+for unit in 0 1; do
+    "$ov9d" render multi --objects "$root/examples/objects" \
+        --recipe "$root/examples/oo3d9d_multi_demo.json" --annotations "$root/annotations" \
+        --unit "$unit/2" --out "$out/multi_units/unit_$unit" --force
+done
+rm -rf "$out/oo3d9d_multi"
+"$ov9d" merge "$out/multi_units/unit_0" "$out/multi_units/unit_1" --out "$out/oo3d9d_multi"
 echo
 "$ov9d" check "$out/oo3d9d_multi"
 echo
@@ -67,7 +75,9 @@ echo
 rm -rf "$out/shards_train" "$out/shards_crops"
 "$ov9d" shard --dataset "$dataset" --splits "$out/splits.json" --split train \
     --shuffle-seed 0 --max-count 10 --out "$out/shards_train"
-"$ov9d" shard --dataset "$out/oo3d9d_multi" --samples instance --out "$out/shards_crops"
+# (The crops read the two work units in place: the same shards as from the merged dataset.)
+"$ov9d" shard --units "$out/multi_units/unit_0" "$out/multi_units/unit_1" --samples instance \
+    --out "$out/shards_crops"
 "$ov9d" check "$out/shards_train"
 "$ov9d" check "$out/shards_crops"
 echo

@@ -101,7 +101,10 @@ void add_plan_command(CLI::App& app, Action* action) {
         "  ov9d plan multi --objects examples/objects --recipe scenes/oo3d9d_multi.json "
         "--scenes 100 --units 8\n"
         "  ov9d plan single --objects examples/objects --recipe scenes/oo3d9d_single.json "
-        "--units 4 --unit-dirs '/scratch/units/unit_{i}' --incomplete   (prints e.g. 1,3)");
+        "--units 4 --unit-dirs '/scratch/units/unit_{i}' --incomplete   (prints e.g. 1,3)\n\n"
+        "The JSON lists each unit's frames and its work: {\"object\", \"views\": [begin, end)} "
+        "items for single-object jobs, {\"scenes\": [begin, end)} for multi-object jobs (ranges "
+        "half-open, as --view-range and --only-scenes take them).");
 
     auto single = std::make_shared<SingleOptions>();
     auto single_plan = std::make_shared<PlanOptions>();
