@@ -30,6 +30,19 @@ void parse_range(const std::string& option, const std::string& example, const st
         throw Error(option, "'" + text + "' is empty: A must be below B");
 }
 
+// The options render single and render multi share.
+template <typename Options, typename Job>
+void set_common(const Options& opt, Job* job) {
+    if (opt.seed_given) job->recipe.seed = opt.seed;
+    job->out = opt.out;
+    job->annotations = opt.annotations;
+    if (!opt.unit.empty()) job->unit = parse_unit_spec(opt.unit);
+    job->strict = opt.strict;
+    job->force = opt.force;
+    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
+    job->threads = opt.jobs;
+}
+
 }  // namespace
 
 void add_single_selection_options(CLI::App* cmd, SingleOptions* opt) {
@@ -63,18 +76,11 @@ SingleDatasetJob single_job_of(const SingleOptions& opt) {
         if (opt.views < 1) throw Error("--views", "must be at least 1");
         job.recipe.views = opt.views;
     }
-    if (opt.seed_given) job.recipe.seed = opt.seed;
-    job.out = opt.out;
-    job.annotations = opt.annotations;
+    set_common(opt, &job);
     job.only = opt.only;
     if (!opt.view_range.empty())
         parse_range("--view-range", "17:18 for view 17 alone", opt.view_range, &job.view_begin,
                     &job.view_end);
-    if (!opt.unit.empty()) job.unit = parse_unit_spec(opt.unit);
-    job.strict = opt.strict;
-    job.force = opt.force;
-    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
-    job.threads = opt.jobs;
     return job;
 }
 
@@ -86,18 +92,11 @@ MultiDatasetJob multi_job_of(const MultiOptions& opt) {
         if (opt.scenes < 1) throw Error("--scenes", "must be at least 1");
         job.recipe.scenes = opt.scenes;
     }
-    if (opt.seed_given) job.recipe.seed = opt.seed;
-    job.out = opt.out;
-    job.annotations = opt.annotations;
+    set_common(opt, &job);
     job.distractors = opt.distractors;
     if (!opt.only_scenes.empty())
         parse_range("--only-scenes", "3:4 for scene 3 alone", opt.only_scenes, &job.scene_begin,
                     &job.scene_end);
-    if (!opt.unit.empty()) job.unit = parse_unit_spec(opt.unit);
-    job.strict = opt.strict;
-    job.force = opt.force;
-    if (opt.jobs < 0) throw Error("--jobs", "must be positive");
-    job.threads = opt.jobs;
     return job;
 }
 
