@@ -148,7 +148,9 @@ TEST(Units, ShardsOfTheUnitsInPlaceAreThoseOfTheMergedDataset) {
             shard(units_arg(cases[c].units), dir + "/from_units" + name, cases[c].extra);
         expect_ok(in_place, "shard the units");
         const Tree expected = read_tree(dir + "/from_merged" + name);
-        if (cases[c].shards > 0) EXPECT_TRUE(expected.count("shard-000002.tar")) << name;
+        if (cases[c].shards > 0) {
+            EXPECT_TRUE(expected.count("shard-000002.tar")) << name;
+        }
         EXPECT_GE(expected.size(), 3u) << "no shards written";
         EXPECT_TRUE(read_tree(dir + "/from_units" + name) == expected)
             << "case " << name << ": the units' shards differ from the merged dataset's";
