@@ -208,6 +208,14 @@ TEST(SingleRecipe, OutOfRangeValues) {
     expect_error(R"({"max_depth": 65})", "max_depth must be in [1, 64]");
     expect_error(R"({"depth_scale": 0})", "depth_scale must be positive");
     expect_error(R"({"clamp_indirect": -1})", "clamp_indirect must not be negative");
+    expect_error(R"({"pixel_filter": {"type": "gaussian"}})",
+                 "pixel_filter.type must be 'box' or 'blackman_harris'");
+    expect_error(R"({"pixel_filter": {"type": "box", "width": 1.5}})",
+                 "pixel_filter.width of the box filter must be 1");
+    expect_error(R"({"pixel_filter": {"type": "blackman_harris", "width": 4}})",
+                 "pixel_filter.width must be in (0, 3] pixels");
+    expect_error(R"({"pixel_filter": {"width": 1.5}})", "pixel_filter.type");
+    expect_error(R"({"pixel_filter": {"type": "box", "radius": 1}})", "radius");
     expect_error(R"({"split": "../x"})", "split must be a plain folder name");
     expect_error(R"({"camera": {"width": 320}})", "camera.width and height must both be positive");
     expect_error(R"({"camera": {"width": 20000, "height": 10}})",
@@ -253,7 +261,8 @@ TEST(SingleRecipe, ToJsonIsStable) {
             "environment": {"maps": "maps", "map_strength": [1, 2]},
             "background": {"type": "images", "folder": "bg"},
             "roll_deg": [-10, 10], "rgb": "png", "seed": 18446744073709551615,
-            "up": [0, 0, 3], "depth_scale": 0.25, "clamp_indirect": 0})",
+            "up": [0, 0, 3], "depth_scale": 0.25, "clamp_indirect": 0,
+            "pixel_filter": {"type": "blackman_harris", "width": 1.5}})",
         R"({"camera": {"K": [500, 0, 160.5, 0, 510, 120.25, 0, 0, 1], "width": 321,
                        "height": 241}, "background": {"type": "ground"},
             "elevation_deg": [0, 60]})",
@@ -271,6 +280,18 @@ TEST(SingleRecipe, ToJsonIsStable) {
         const SingleRecipe c = parse_single_recipe(ja, "/elsewhere/r.json");
         EXPECT_EQ(dump_python_json(to_json(c)), dump_python_json(ja));
     }
+}
+
+// The box is the default and is not written, so a dataset's recipe from before the key existed
+// (its run.json) reads back to the same JSON; another filter is written with its width.
+TEST(SingleRecipe, PixelFilterDefaultsToTheBoxAndIsWrittenOnlyWhenOther) {
+    EXPECT_EQ(parse("{}").pixel_filter, "box");
+    EXPECT_FALSE(to_json(parse("{}")).contains("pixel_filter"));
+    EXPECT_FALSE(to_json(parse(R"({"pixel_filter": {"type": "box"}})")).contains("pixel_filter"));
+    const SingleRecipe bh = parse(R"({"pixel_filter": {"type": "blackman_harris"}})");
+    EXPECT_EQ(bh.pixel_filter, "blackman_harris");
+    EXPECT_EQ(bh.pixel_filter_width, 1.5);  // Cycles' default
+    EXPECT_EQ(to_json(bh)["pixel_filter"], Json({{"type", "blackman_harris"}, {"width", 1.5}}));
 }
 
 TEST(SingleRecipe, ShippedRecipeParses) {

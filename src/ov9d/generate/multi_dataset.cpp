@@ -71,6 +71,8 @@ RenderSettings render_settings(const MultiRecipe& recipe, int scene_index, int c
     settings.spp = recipe.spp;
     settings.max_depth = recipe.max_depth;
     settings.clamp_indirect = float(recipe.clamp_indirect);
+    settings.filter =
+        PixelFilter(parse_pixel_filter_kind(recipe.pixel_filter), recipe.pixel_filter_width);
     settings.seed = recipe.seed;
     settings.frame_key = hash_keys({std::uint64_t(scene_index), std::uint64_t(capture)});
     settings.lights_visible_to_camera = true;

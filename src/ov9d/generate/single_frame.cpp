@@ -34,6 +34,8 @@ SingleFrame::SingleFrame(const EmbreeDevice& device, const SingleRecipe& recipe,
     settings_.spp = recipe.spp;
     settings_.max_depth = recipe.max_depth;
     settings_.clamp_indirect = float(recipe.clamp_indirect);
+    settings_.filter =
+        PixelFilter(parse_pixel_filter_kind(recipe.pixel_filter), recipe.pixel_filter_width);
     settings_.seed = recipe.seed;
     settings_.frame_key = hash_keys({object_key, std::uint64_t(view_index)});
     settings_.lights_visible_to_camera = false;  // a dataset shows the object, not the studio

@@ -102,8 +102,8 @@ class PathTracer {
 
   private:
     Vec3 camera_dir(int x, int y, PixelSampler& sampler) const {
-        const Vec2 jitter = sampler.next_2d();
-        return camera_ray_dir(cam_, x + jitter.x(), y + jitter.y()).normalized();
+        const Vec2 offset = settings_.filter.sample(sampler.next_2d());
+        return camera_ray_dir(cam_, x + offset.x(), y + offset.y()).normalized();
     }
 
     // The closest surface along the path's next segment. Camera rays see rect lights only if

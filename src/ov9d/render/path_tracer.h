@@ -12,6 +12,7 @@
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_scene.h"
 #include "ov9d/render/lights.h"
+#include "ov9d/render/pixel_filter.h"
 
 namespace ov9d {
 
@@ -23,6 +24,7 @@ struct RenderSettings {
     std::uint64_t frame_key = 0;  // distinguishes frames that share a seed
     float clamp_indirect = 0;     // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
     bool lights_visible_to_camera = true;  // false: rect lights only light, as Cycles' lamps
+    PixelFilter filter;                    // where in the image plane a pixel's samples fall
 };
 
 // What camera rays that leave the scene see: the environment itself, a constant colour, or an

@@ -119,6 +119,21 @@ void read_render_settings(JsonReader& o, ImageRecipe* r) {
     if (r->max_depth < 1 || r->max_depth > 64) o.fail("max_depth", "must be in [1, 64]");
     r->clamp_indirect = o.number("clamp_indirect", r->clamp_indirect);
     if (!(r->clamp_indirect >= 0)) o.fail("clamp_indirect", "must not be negative (0 = off)");
+    if (o.has("pixel_filter")) {
+        JsonReader f = o.child("pixel_filter");
+        r->pixel_filter = f.string("type");
+        if (r->pixel_filter == "box") {
+            r->pixel_filter_width = f.number("width", 1.0);
+            if (r->pixel_filter_width != 1.0)
+                f.fail("width", "of the box filter must be 1 (the pixel's own square)");
+        } else if (r->pixel_filter == "blackman_harris") {
+            r->pixel_filter_width = f.number("width", 1.5);
+            if (!(r->pixel_filter_width > 0 && r->pixel_filter_width <= 3))
+                f.fail("width", "must be in (0, 3] pixels");
+        } else {
+            f.fail("type", "must be 'box' or 'blackman_harris'");
+        }
+    }
     r->depth_scale = o.number("depth_scale", r->depth_scale);
     if (!(r->depth_scale > 0)) o.fail("depth_scale", "must be positive");
     r->rgb = o.string("rgb", r->rgb);
@@ -199,6 +214,10 @@ void add_render_settings_json(const ImageRecipe& r, Json& object) {
     object["spp"] = r.spp;
     object["max_depth"] = r.max_depth;
     object["clamp_indirect"] = r.clamp_indirect;
+    // Written only when not the default box, so that the recipes of datasets made before the
+    // key existed, which their run.json holds, still read back to the same JSON.
+    if (r.pixel_filter != "box")
+        object["pixel_filter"] = {{"type", r.pixel_filter}, {"width", r.pixel_filter_width}};
     object["depth_scale"] = r.depth_scale;
     object["rgb"] = r.rgb;
     object["seed"] = r.seed;

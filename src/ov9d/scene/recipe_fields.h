@@ -47,8 +47,11 @@ struct ImageRecipe {
     int spp = 64;
     int max_depth = 4;
     double clamp_indirect = 10;  // Cycles' default "Clamp Indirect"; 0 = off (unbiased)
-    double depth_scale = 0.1;    // mm per depth PNG unit
-    std::string rgb = "jpg";     // "jpg" (quality 95) or "png"
+    // "box" (width 1, the default) or "blackman_harris" (Cycles' default, width 1.5).
+    std::string pixel_filter = "box";
+    double pixel_filter_width = 1;
+    double depth_scale = 0.1;  // mm per depth PNG unit
+    std::string rgb = "jpg";   // "jpg" (quality 95) or "png"
     std::uint64_t seed = 0;
 };
 
@@ -64,7 +67,8 @@ Range read_integer_range(JsonReader& o, const char* key, const Range& fallback, 
 ColorRange read_color_range(JsonReader& o, const char* key, const ColorRange& fallback);
 // "preset" (ycbv), or "K" with "width" and "height"; the preset at another size scales K.
 Camera read_camera(JsonReader o);
-// spp, max_depth, clamp_indirect, depth_scale, rgb and seed of `o` into `image` (not camera).
+// spp, max_depth, clamp_indirect, pixel_filter, depth_scale, rgb and seed of `o` into `image`
+// (not camera).
 void read_render_settings(JsonReader& o, ImageRecipe* image);
 // radius_mm, elevation_deg and elevation_sampling of `o`; elevations within [0, 90], above 0
 // for BlenderProc's sampling.
