@@ -3,10 +3,13 @@
 // does per view — against Blender Cycles rendering the RGB alone, at equal quality, on the
 // cycles_frame.py frame (fuze.obj, 640×480, one area light, grey world, 2 threads each).
 //
-// Quality is bench_rgb's: RMSE in 8-bit sRGB levels against each renderer's own high-sample
-// reference. For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read
-// off ov9d's sweep (log-log), and the frame-rate ratio is Cycles' time over that. Both clamp
-// indirect samples at 10 (Cycles' default; ov9d's recipe default follows it).
+// Both renderers run with the same pixel filter, once per filter of --filters: a 1-pixel box
+// (box1) and Blackman–Harris of 1.5 px (bh1.5, Cycles' default). Quality is RMSE in 8-bit sRGB
+// levels against each renderer's own high-sample reference, and against a common reference:
+// the mean of the two, whose distance apart is printed so one can see they agree within noise.
+// For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read off ov9d's
+// sweep (log-log), and the ratio is Cycles' time over that. Both clamp indirect samples at 10
+// (Cycles' default; ov9d's recipe default follows it).
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -23,11 +26,13 @@
 #include "cycles_frame_scene.h"
 #include "cycles_runner.h"
 #include "equal_quality.h"
+#include "ov9d/core/error.h"
 #include "ov9d/generate/dataset_session.h"
 #include "ov9d/io/dataset_writer.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_render.h"
+#include "ov9d/render/pixel_filter.h"
 #include "ov9d/render/shape_bvh.h"
 #include "srgb8_image.h"
 
@@ -50,7 +55,16 @@ struct Options {
     std::string blender = "blender";
     std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_frame.py";
     bool no_cycles = false;
+    // Matched pixel filters, each run on both renderers: box1 (1-pixel box) and bh1.5
+    // (Blackman–Harris of 1.5 px).
+    std::vector<std::string> filters{"box1", "bh1.5"};
 };
+
+PixelFilter pixel_filter_of(const std::string& name) {
+    if (name == "box1") return PixelFilter();
+    if (name == "bh1.5") return PixelFilter(PixelFilter::Kind::BlackmanHarris, 1.5);
+    throw Error("--filters", "each must be box1 or bh1.5, not " + name);
+}
 
 struct FrameTimes {
     double gt = 0, rgb = 0, write = 0;
@@ -69,7 +83,8 @@ class Ov9dFrame {
     }
 
     // One full frame; the median of `runs` of each stage (a new im_id each run, as a dataset).
-    FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0) {
+    FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0,
+                       const PixelFilter& filter = PixelFilter()) {
         std::vector<double> gt, rgb, write;
         for (int r = 0; r < runs; ++r) {
             FrameSetup setup;
@@ -81,6 +96,7 @@ class Ov9dFrame {
             s.max_depth = opt_.max_depth;
             s.clamp_indirect = opt_.clamp_indirect;
             s.seed = seed;
+            s.filter = filter;
             const FrameImages images = render_frame(device_, setup, camera_, s);
             const auto t0 = Clock::now();
             const DepthImage depth =
@@ -119,6 +135,94 @@ class Ov9dFrame {
     int next_im_ = 0;
 };
 
+// The mean of two references: the common one both renderers' RMSEs are measured against, once
+// they agree within their own noise.
+Srgb8Image mean_image(const Srgb8Image& a, const Srgb8Image& b) {
+    Srgb8Image m = a;
+    for (size_t i = 0; i < m.rgb.size(); ++i)
+        m.rgb[i] = std::uint8_t((int(a.rgb[i]) + int(b.rgb[i]) + 1) / 2);
+    return m;
+}
+
+struct Sweeps {
+    std::vector<SweepPoint> ov9d_own, ov9d_common;  // RMSE against its own / the common reference
+    std::vector<CyclesRun> cycles;
+};
+
+// Both renderers at `filter`: their references, how far apart those are, the sweep, and the
+// equal-quality table against each renderer's own reference and against the common one.
+void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* ov9d) {
+    const PixelFilter pf = pixel_filter_of(filter);
+    std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
+    const auto t0 = Clock::now();
+    Srgb8Image ov9d_ref;
+    ov9d->measure(opt.ref_spp, 1, &ov9d_ref, 1, pf);  // seed 1: the sweep's frames use seed 0
+    std::printf("ov9d reference: %d spp in %.1f s, mean level %.2f\n", opt.ref_spp,
+                seconds_since(t0), mean_level(ov9d_ref));
+    CyclesSetup setup{opt.blender, opt.script, opt.mesh, opt.out_dir};
+    setup.filter = filter;
+    const CyclesRun cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
+    std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n", opt.cycles_ref_spp,
+                cycles_ref.render_s, mean_level(cycles_ref.image));
+    const Srgb8Image common = mean_image(ov9d_ref, cycles_ref.image);
+    std::printf(
+        "references apart: RMSE %.3f levels (each reference's own noise is about its RMSE at its "
+        "sample count; the common reference is their mean)\n",
+        rmse_levels(ov9d_ref, cycles_ref.image));
+
+    Sweeps sw;
+    std::vector<int> sweep = opt.spp;
+    sweep.push_back(2 * opt.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
+    Table table({"spp", "ov9d frame s", "ov9d RMSE own", "ov9d RMSE common", "Cycles render_s",
+                 "Cycles sampling s", "Cycles RMSE own", "Cycles RMSE common"});
+    for (size_t i = 0; i < sweep.size(); ++i) {
+        Srgb8Image img;
+        const FrameTimes t = ov9d->measure(sweep[i], 2, &img, 0, pf);
+        sw.ov9d_own.push_back({sweep[i], t.total(), rmse_levels(img, ov9d_ref)});
+        sw.ov9d_common.push_back({sweep[i], t.total(), rmse_levels(img, common)});
+        std::vector<std::string> row{std::to_string(sweep[i]), fmt(t.total()),
+                                     fmt(sw.ov9d_own.back().rmse), fmt(sw.ov9d_common.back().rmse)};
+        if (i < opt.spp.size()) {
+            sw.cycles.push_back(run_cycles(setup, sweep[i], 0));
+            const CyclesRun& c = sw.cycles.back();
+            for (const std::string& v :
+                 {fmt(c.render_s), fmt(c.sampling_s), fmt(rmse_levels(c.image, cycles_ref.image)),
+                  fmt(rmse_levels(c.image, common))})
+                row.push_back(v);
+        }
+        table.add(row);
+    }
+    std::printf("\nSweep (RMSE in 8-bit sRGB levels):\n");
+    table.print();
+
+    std::printf(
+        "\nEqual quality: ov9d's full-frame time to reach the RMSE Cycles reaches (log-log on "
+        "ov9d's sweep); ratio = Cycles' time ÷ ov9d's full frame:\n");
+    Table eq({"Cycles spp", "reference", "RMSE", "Cycles render_s", "Cycles sampling s",
+              "ov9d full frame s", "ratio (render_s)", "ratio (sampling)"});
+    for (size_t i = 0; i < sw.cycles.size(); ++i)
+        for (const bool own : {true, false}) {
+            const CyclesRun& c = sw.cycles[i];
+            const double target = rmse_levels(c.image, own ? cycles_ref.image : common);
+            const double t = seconds_to_reach(own ? sw.ov9d_own : sw.ov9d_common, target);
+            const double by_render = c.render_s / t, by_sampling = c.sampling_s / t;
+            const bool ok = std::isfinite(t);
+            eq.add({std::to_string(opt.spp[i]), own ? "own" : "common", fmt(target),
+                    fmt(c.render_s), fmt(c.sampling_s), ok ? fmt(t) : "–",
+                    ok ? fmt(by_render) : "–", ok ? fmt(by_sampling) : "–"});
+            print_bench_line("frame_equal_quality", {{"filter", filter},
+                                                     {"reference", own ? "own" : "common"},
+                                                     {"cycles_spp", std::to_string(opt.spp[i])},
+                                                     {"rmse", fmt(target, 4)},
+                                                     {"cycles_render_s", fmt(c.render_s, 4)},
+                                                     {"cycles_sampling_s", fmt(c.sampling_s, 4)},
+                                                     {"ov9d_frame_s", fmt(t, 4)},
+                                                     {"ratio_render_s", fmt(by_render, 4)},
+                                                     {"ratio_sampling_s", fmt(by_sampling, 4)}});
+        }
+    eq.print();
+}
+
 int run(const Options& opt) {
     std::filesystem::remove_all(opt.out_dir);
     std::filesystem::create_directories(opt.out_dir);
@@ -153,64 +257,7 @@ int run(const Options& opt) {
         std::printf("Cycles: skipped (%s)\n", opt.no_cycles ? "--no-cycles" : "blender not found");
         return 0;
     }
-    const auto t0 = Clock::now();
-    Srgb8Image ov9d_ref;
-    ov9d.measure(opt.ref_spp, 1, &ov9d_ref, 1);  // seed 1: the sweep's frames use seed 0
-    std::printf("ov9d reference: %d spp in %.1f s, mean level %.2f\n", opt.ref_spp,
-                seconds_since(t0), mean_level(ov9d_ref));
-    const CyclesSetup setup{opt.blender, opt.script, opt.mesh, opt.out_dir};
-    const CyclesRun cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
-    std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n", opt.cycles_ref_spp,
-                cycles_ref.render_s, mean_level(cycles_ref.image));
-
-    std::vector<SweepPoint> ov9d_full;
-    std::vector<CyclesRun> cycles;
-    std::vector<int> sweep = opt.spp;
-    sweep.push_back(2 * opt.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
-    Table table({"spp", "ov9d frame s (gt + rgb + write)", "ov9d RMSE", "Cycles render_s",
-                 "Cycles sampling s", "Cycles RMSE"});
-    for (size_t i = 0; i < sweep.size(); ++i) {
-        Srgb8Image img;
-        const FrameTimes t = ov9d.measure(sweep[i], 2, &img);
-        ov9d_full.push_back({sweep[i], t.total(), rmse_levels(img, ov9d_ref)});
-        std::vector<std::string> row{std::to_string(sweep[i]), fmt(t.total()),
-                                     fmt(ov9d_full.back().rmse)};
-        if (i < opt.spp.size()) {
-            cycles.push_back(run_cycles(setup, sweep[i], 0));
-            const CyclesRun& c = cycles.back();
-            for (const std::string& v :
-                 {fmt(c.render_s), fmt(c.sampling_s), fmt(rmse_levels(c.image, cycles_ref.image))})
-                row.push_back(v);
-        }
-        table.add(row);
-    }
-    std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");
-    table.print();
-
-    std::printf(
-        "\nEqual quality: ov9d's full-frame time to reach the RMSE Cycles reaches "
-        "(log-log on ov9d's sweep); frame-rate ratio = Cycles' RGB-only time ÷ ov9d's "
-        "full frame:\n");
-    Table eq({"Cycles spp", "RMSE", "Cycles render_s", "Cycles sampling s", "ov9d full frame s",
-              "ratio (render_s)", "ratio (sampling)"});
-    for (size_t i = 0; i < cycles.size(); ++i) {
-        const double target = rmse_levels(cycles[i].image, cycles_ref.image);
-        const double t = seconds_to_reach(ov9d_full, target);
-        const double by_render = cycles[i].render_s / t, by_sampling = cycles[i].sampling_s / t;
-        eq.add({std::to_string(opt.spp[i]), fmt(target), fmt(cycles[i].render_s),
-                fmt(cycles[i].sampling_s), std::isfinite(t) ? fmt(t) : "–",
-                std::isfinite(t) ? fmt(by_render) : "–",
-                std::isfinite(t) ? fmt(by_sampling) : "–"});
-        print_bench_line("frame_equal_quality",
-                         {{"cycles_spp", std::to_string(opt.spp[i])},
-                          {"rmse", fmt(target, 4)},
-                          {"cycles_render_s", fmt(cycles[i].render_s, 4)},
-                          {"cycles_sampling_s", fmt(cycles[i].sampling_s, 4)},
-                          {"ov9d_frame_s", fmt(t, 4)},
-                          {"ratio_render_s", fmt(by_render, 4)},
-                          {"ratio_sampling_s", fmt(by_sampling, 4)}});
-    }
-    eq.print();
+    for (const std::string& filter : opt.filters) equal_quality_at(opt, filter, &ov9d);
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others_all.percent());
     return 0;
@@ -235,6 +282,8 @@ int main(int argc, char** argv) {
     app.add_option("--out", opt.out_dir, "scratch folder (emptied first)");
     app.add_option("--blender", opt.blender, "Blender executable");
     app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
+    app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
+        ->delimiter(',');
     CLI11_PARSE(app, argc, argv);
     try {
         return run(opt);

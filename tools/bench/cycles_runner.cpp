@@ -24,13 +24,14 @@ double parse_timecode(const std::string& s) {
 }  // namespace
 
 CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
-    const std::string dir =
-        setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" + std::to_string(seed);
+    const std::string dir = setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" +
+                            std::to_string(seed) + (setup.filter.empty() ? "" : "_" + setup.filter);
     std::filesystem::create_directories(dir);
     const std::string command = shell_quote(setup.blender) + " -b --factory-startup --python " +
                                 shell_quote(setup.script) + " -- " + shell_quote(setup.mesh) + " " +
                                 shell_quote(dir) + " " + std::to_string(spp) +
-                                " --standard --seed " + std::to_string(seed);
+                                " --standard --seed " + std::to_string(seed) +
+                                (setup.filter.empty() ? "" : " --filter " + setup.filter);
     std::string output;
     const auto t0 = Clock::now();
     const int status = run_command(command, &output);

@@ -13,6 +13,9 @@ struct CyclesSetup {
     std::string script;  // tools/bench/cycles_frame.py
     std::string mesh;
     std::string out_dir;  // one sub-folder per run
+    // "box1" (a 1-pixel box, ov9d's default) or "bh1.5" (Blackman–Harris of 1.5 px, Cycles'
+    // default) passed to the script as --filter; "" leaves the script's own choice.
+    std::string filter;
 };
 
 struct CyclesRun {
