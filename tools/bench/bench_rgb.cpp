@@ -1,5 +1,7 @@
 // bench_rgb: ov9d's path tracer against Blender Cycles at equal quality on the cycles_frame.py
-// frame (fuze.obj, 640×480, one area light, grey world, 2 threads).
+// frame (fuze.obj, 640×480, one area light, grey world, 2 threads), with the same clamp of
+// indirect light (10, Cycles' default; before 2026-12-17 ov9d ran unclamped here) and the same
+// pixel filter on both (--filter: box1 by default, or bh1.5, Cycles' own default).
 //
 // Each renderer renders a high-sample reference of its own (different seed from the sweep),
 // then one frame per sample count of the sweep; the error of a frame is its RMSE against its
@@ -30,11 +32,13 @@
 #include "cycles_frame_scene.h"
 #include "cycles_runner.h"
 #include "equal_quality.h"
+#include "ov9d/core/error.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_scene.h"
 #include "ov9d/render/lights.h"
 #include "ov9d/render/path_tracer.h"
+#include "ov9d/render/pixel_filter.h"
 #include "ov9d/render/shape_bvh.h"
 #include "srgb8_image.h"
 
@@ -55,6 +59,10 @@ struct Options {
     std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_frame.py";
     bool no_cycles = false;
     std::vector<std::string> backgrounds{"environment"};
+    // Matched on both renderers: Cycles clamps indirect light at 10 by default and filters
+    // pixels with Blackman–Harris 1.5 px; --filter box1 sets both to a 1-pixel box.
+    double clamp_indirect = 10;
+    std::string filter = "box1";
 };
 
 class Ov9dFrame {
@@ -70,6 +78,11 @@ class Ov9dFrame {
         lights_.emplace(*scene_, std::vector<PointLight>{}, *env_);
         setup_seconds_ = seconds_since(t0);
         settings_.max_depth = opt.max_depth;
+        settings_.clamp_indirect = float(opt.clamp_indirect);
+        if (opt.filter == "bh1.5")
+            settings_.filter = PixelFilter(PixelFilter::Kind::BlackmanHarris, 1.5);
+        else if (opt.filter != "box1")
+            throw Error("--filter", "must be box1 or bh1.5, not " + opt.filter);
     }
 
     // `background`: "environment" or "constant" (the world's colour).
@@ -153,8 +166,11 @@ void measure_cycles(const CyclesSetup& setup, const CyclesRun& ref, int spp, Cyc
 int run(const Options& opt) {
     std::filesystem::create_directories(opt.out_dir);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, opt.threads);
-    std::printf("# bench_rgb  (%s, %d threads, max_depth %d; load average %.2f)\n",
-                opt.mesh.c_str(), opt.threads, opt.max_depth, load_average_1min());
+    std::printf(
+        "# bench_rgb  (%s, %d threads, max_depth %d, clamp indirect %g, pixel filter %s on both; "
+        "load average %.2f)\n",
+        opt.mesh.c_str(), opt.threads, opt.max_depth, opt.clamp_indirect, opt.filter.c_str(),
+        load_average_1min());
     const OthersLoad others_all;
 
     const Ov9dFrame ov9d(opt);
@@ -180,7 +196,7 @@ int run(const Options& opt) {
     std::optional<CyclesSetup> cycles_setup;
     std::optional<CyclesRun> cycles_ref;
     if (!opt.no_cycles && blender_available(opt.blender)) {
-        cycles_setup = CyclesSetup{opt.blender, opt.script, opt.mesh, opt.out_dir};
+        cycles_setup = CyclesSetup{opt.blender, opt.script, opt.mesh, opt.out_dir, opt.filter};
         cycles_ref = run_cycles(*cycles_setup, opt.cycles_ref_spp, 1);
         std::printf("Cycles reference: %d spp, render_s %.1f, process %.1f s, mean level %.2f\n",
                     opt.cycles_ref_spp, cycles_ref->render_s, cycles_ref->process_s,
@@ -296,6 +312,9 @@ int main(int argc, char** argv) {
     app.add_option("--blender", opt.blender, "Blender executable");
     app.add_option("--script", opt.script, "cycles_frame.py");
     app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
+    app.add_option("--clamp-indirect", opt.clamp_indirect,
+                   "ov9d's clamp of indirect light (Cycles' default 10; 0 = off)");
+    app.add_option("--filter", opt.filter, "pixel filter of both renderers: box1 or bh1.5");
     app.add_option("--background", opt.backgrounds,
                    "ov9d camera backgrounds to sweep: environment (default), constant")
         ->check(CLI::IsMember({"environment", "constant"}));
