@@ -25,6 +25,7 @@ TEST(Cli, VersionAndHelpWithExamples) {
     EXPECT_EQ(h.exit_code, 0);
     EXPECT_NE(h.out.find("info"), std::string::npos);
     EXPECT_NE(h.out.find("Examples:"), std::string::npos);
+    EXPECT_NE(h.out.find("ov9d merge /tmp/units/unit_*"), std::string::npos);
 
     CliResult ih = run_ov9d("info --help");
     EXPECT_EQ(ih.exit_code, 0);
