@@ -15,8 +15,9 @@ const std::vector<SceneGtInstance>& SceneData::instances(int im_id) const {
 const SceneGtInfo& SceneData::info(int im_id, int gt_index) const {
     const auto it = gt_info.find(im_id);
     if (it == gt_info.end() || gt_index >= int(it->second.size()))
-        throw Error(gt_info_path, "im " + std::to_string(im_id) + ": no entry for gt " +
-                                      std::to_string(gt_index));
+        throw Error(
+            layout(im_id).scene_file(split, name, "scene_gt_info.json"),
+            "im " + std::to_string(im_id) + ": no entry for gt " + std::to_string(gt_index));
     return it->second[size_t(gt_index)];
 }
 
@@ -33,8 +34,7 @@ SceneData read_scene_data(const DatasetLayout& layout, const std::string& split,
     scene.cameras = read_scene_camera(layout.scene_file(split, name, "scene_camera.json"));
     const std::string gt_path = layout.scene_file(split, name, "scene_gt.json");
     scene.gt = read_scene_gt(gt_path);
-    scene.gt_info_path = layout.scene_file(split, name, "scene_gt_info.json");
-    scene.gt_info = read_scene_gt_info(scene.gt_info_path);
+    scene.gt_info = read_scene_gt_info(layout.scene_file(split, name, "scene_gt_info.json"));
     for (const auto& [im_id, camera] : scene.cameras) {
         scene.im_ids.push_back(im_id);
         scene.root_of_image[im_id] = 0;

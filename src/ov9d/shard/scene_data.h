@@ -23,9 +23,9 @@ struct SceneData {
     // The root that holds the image's files.
     const DatasetLayout& layout(int im_id) const;
     const std::vector<SceneGtInstance>& instances(int im_id) const;
-    // The instance's gt_info entry; throws ov9d::Error naming scene_gt_info.json when missing.
+    // The instance's gt_info entry; throws ov9d::Error naming the scene_gt_info.json of the
+    // image's root when it is missing.
     const SceneGtInfo& info(int im_id, int gt_index) const;
-    std::string gt_info_path;
 
     std::vector<DatasetLayout> roots;  // those holding some of the scene's images
     std::map<int, int> root_of_image;  // im_id → index in roots
