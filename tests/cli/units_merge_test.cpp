@@ -24,22 +24,25 @@ constexpr const char* kMultiRecipe =
     R"({"scenes": 3, "images_per_folder": 4, "captures": {"count": 2}, )"
     R"("camera": {"preset": "ycbv", "width": 128, "height": 96}, "spp": 2})";
 
-std::vector<std::string> single_args(const std::string& recipe, const std::string& out,
-                                     const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> a = {"render",   "single", "--objects",     kObjects,
-                                  "--recipe", recipe,   "--annotations", kAnnotations,
-                                  "--out",    out,      "--jobs",        "2"};
-    a.insert(a.end(), extra.begin(), extra.end());
-    return a;
-}
-
-std::vector<std::string> multi_args(const std::string& recipe, const std::string& out,
-                                    const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> a = {"render",   "multi", "--objects",     kObjects,
+// `ov9d render single|multi` of the example objects with `recipe` into `out`.
+std::vector<std::string> render_args(const char* command, const std::string& recipe,
+                                     const std::string& out,
+                                     const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {"render",   command, "--objects",     kObjects,
                                   "--recipe", recipe,  "--annotations", kAnnotations,
                                   "--out",    out,     "--jobs",        "2"};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
+}
+
+std::vector<std::string> single_args(const std::string& recipe, const std::string& out,
+                                     const std::vector<std::string>& extra = {}) {
+    return render_args("single", recipe, out, extra);
+}
+
+std::vector<std::string> multi_args(const std::string& recipe, const std::string& out,
+                                    const std::vector<std::string>& extra = {}) {
+    return render_args("multi", recipe, out, extra);
 }
 
 void expect_ok(const CliResult& r, const std::string& what) {
