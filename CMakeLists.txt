@@ -147,7 +147,7 @@ if(OV9D_TESTS)
   add_test(NAME slurm.array_job
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/array_job_test.sh
                    $<TARGET_FILE:ov9d> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(slurm.array_job PROPERTIES TIMEOUT 600 LABELS slurm)
+  set_tests_properties(slurm.array_job PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
 endif()
 
 if(OV9D_FUZZ)

@@ -7,6 +7,11 @@
 # the same bytes.
 #   array_job_test.sh OV9D SOURCE_DIR
 set -euo pipefail
+if [ "$(id -u)" != 0 ]; then
+    # ctest reports 77 as skipped (SKIP_RETURN_CODE); CI and `make test` on Debian run as root.
+    echo "slurm.array_job: skipped: starting munged, slurmctld and slurmd needs root"
+    exit 77
+fi
 ov9d=$(realpath "${1:?ov9d binary}") src=$(realpath "${2:?source folder}")
 work=$(mktemp -d /tmp/ov9d_slurm_XXXXXX)
 cluster=$work/cluster
