@@ -216,6 +216,15 @@ TEST(SingleRecipe, OutOfRangeValues) {
                  "pixel_filter.width must be in (0, 3] pixels");
     expect_error(R"({"pixel_filter": {"width": 1.5}})", "pixel_filter.type");
     expect_error(R"({"pixel_filter": {"type": "box", "radius": 1}})", "radius");
+    expect_error(R"({"adaptive_sampling": {"min_spp": 8}})",
+                 "missing adaptive_sampling.noise_threshold");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 0}})",
+                 "adaptive_sampling.noise_threshold must be in (0, 1]");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "min_spp": 128}})",
+                 "adaptive_sampling.min_spp must be in [2, spp] (spp = 64)");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "min_spp": 1}})",
+                 "a pixel needs two samples for a variance");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "max_spp": 9}})", "max_spp");
     expect_error(R"({"split": "../x"})", "split must be a plain folder name");
     expect_error(R"({"camera": {"width": 320}})", "camera.width and height must both be positive");
     expect_error(R"({"camera": {"width": 20000, "height": 10}})",
@@ -262,7 +271,8 @@ TEST(SingleRecipe, ToJsonIsStable) {
             "background": {"type": "images", "folder": "bg"},
             "roll_deg": [-10, 10], "rgb": "png", "seed": 18446744073709551615,
             "up": [0, 0, 3], "depth_scale": 0.25, "clamp_indirect": 0,
-            "pixel_filter": {"type": "blackman_harris", "width": 1.5}})",
+            "pixel_filter": {"type": "blackman_harris", "width": 1.5},
+            "adaptive_sampling": {"noise_threshold": 0.02, "min_spp": 8}})",
         R"({"camera": {"K": [500, 0, 160.5, 0, 510, 120.25, 0, 0, 1], "width": 321,
                        "height": 241}, "background": {"type": "ground"},
             "elevation_deg": [0, 60]})",
@@ -292,6 +302,20 @@ TEST(SingleRecipe, PixelFilterDefaultsToTheBoxAndIsWrittenOnlyWhenOther) {
     EXPECT_EQ(bh.pixel_filter, "blackman_harris");
     EXPECT_EQ(bh.pixel_filter_width, 1.5);  // Cycles' default
     EXPECT_EQ(to_json(bh)["pixel_filter"], Json({{"type", "blackman_harris"}, {"width", 1.5}}));
+}
+
+// Off by default and then not written, as the pixel filter; on, it is written with min_spp.
+TEST(SingleRecipe, AdaptiveSamplingIsOffByDefaultAndWrittenOnlyWhenOn) {
+    EXPECT_EQ(parse("{}").noise_threshold, 0);
+    EXPECT_FALSE(to_json(parse("{}")).contains("adaptive_sampling"));
+    const SingleRecipe on =
+        parse(R"({"spp": 256, "adaptive_sampling": {"noise_threshold": 0.01}})");
+    EXPECT_EQ(on.noise_threshold, 0.01);
+    EXPECT_EQ(on.adaptive_min_spp, 16);
+    EXPECT_EQ(to_json(on)["adaptive_sampling"], Json({{"noise_threshold", 0.01}, {"min_spp", 16}}));
+    EXPECT_EQ(
+        parse(R"({"adaptive_sampling": {"noise_threshold": 0.05, "min_spp": 4}})").adaptive_min_spp,
+        4);
 }
 
 TEST(SingleRecipe, ShippedRecipeParses) {

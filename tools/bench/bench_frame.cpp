@@ -9,13 +9,15 @@
 // the mean of the two, whose distance apart is printed so one can see they agree within noise.
 // For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read off ov9d's
 // sweep (log-log), and the ratio is Cycles' time over that. Both clamp indirect samples at 10
-// (Cycles' default; ov9d's recipe default follows it).
+// (Cycles' default; ov9d's recipe default follows it). Then both with adaptive sampling: ov9d
+// over a sweep of noise thresholds, Cycles at BlenderProc's 0.01, compared the same way.
 #include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@
 #include "ov9d/core/error.h"
 #include "ov9d/generate/dataset_session.h"
 #include "ov9d/io/dataset_writer.h"
+#include "ov9d/render/adaptive_sampling.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_render.h"
@@ -58,12 +61,32 @@ struct Options {
     // Matched pixel filters, each run on both renderers: box1 (1-pixel box) and bh1.5
     // (Blackman–Harris of 1.5 px).
     std::vector<std::string> filters{"box1", "bh1.5"};
+    // Adaptive sampling on both: ov9d's noise thresholds swept (at most adaptive_max_spp per
+    // pixel, checks from adaptive_min_spp), against Cycles at BlenderProc's threshold 0.01 with
+    // each of cycles_adaptive_max as its most samples (BOP's recipes cap at 50). Empty: skipped.
+    std::vector<double> adaptive{0.08, 0.04, 0.02, 0.01, 0.005};
+    int adaptive_max_spp = 1024, adaptive_min_spp = 16;
+    double cycles_threshold = 0.01;
+    std::vector<int> cycles_adaptive_max{50, 1024};
 };
 
 PixelFilter pixel_filter_of(const std::string& name) {
     if (name == "box1") return PixelFilter();
     if (name == "bh1.5") return PixelFilter(PixelFilter::Kind::BlackmanHarris, 1.5);
     throw Error("--filters", "each must be box1 or bh1.5, not " + name);
+}
+
+// Samples per pixel over the pixels that took any (the object's neighbourhood: the rest of the
+// frame is the constant world, known without sampling).
+double mean_traced_spp(const RgbImage& img) {
+    double sum = 0;
+    int traced = 0;
+    for (int n : img.samples_per_pixel)
+        if (n > 0) {
+            sum += n;
+            ++traced;
+        }
+    return traced > 0 ? sum / traced : 0.0;
 }
 
 struct FrameTimes {
@@ -83,8 +106,12 @@ class Ov9dFrame {
     }
 
     // One full frame; the median of `runs` of each stage (a new im_id each run, as a dataset).
+    // With `adaptive` on, `spp` is the most a pixel takes, and `mean_spp` (if given) receives
+    // the samples per traced pixel the first run took on average.
     FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0,
-                       const PixelFilter& filter = PixelFilter()) {
+                       const PixelFilter& filter = PixelFilter(),
+                       const AdaptiveSampling& adaptive = AdaptiveSampling(),
+                       double* mean_spp = nullptr) {
         std::vector<double> gt, rgb, write;
         for (int r = 0; r < runs; ++r) {
             FrameSetup setup;
@@ -97,7 +124,9 @@ class Ov9dFrame {
             s.clamp_indirect = opt_.clamp_indirect;
             s.seed = seed;
             s.filter = filter;
+            s.adaptive = adaptive;
             const FrameImages images = render_frame(device_, setup, camera_, s);
+            if (r == 0 && mean_spp) *mean_spp = mean_traced_spp(images.rgb_linear);
             const auto t0 = Clock::now();
             const DepthImage depth =
                 depth_mm_to_png(images.depth_mm, images.width, images.height, 0.1);
@@ -149,26 +178,43 @@ struct Sweeps {
     std::vector<CyclesRun> cycles;
 };
 
-// Both renderers at `filter`: their references, how far apart those are, the sweep, and the
-// equal-quality table against each renderer's own reference and against the common one.
-void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* ov9d) {
-    const PixelFilter pf = pixel_filter_of(filter);
-    std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
+// Each renderer's high-sample render at one filter, and their mean.
+struct References {
+    Srgb8Image ov9d, cycles, common;
+};
+
+References render_references(const Options& opt, const CyclesSetup& setup, const PixelFilter& pf,
+                             Ov9dFrame* ov9d) {
+    References refs;
     const auto t0 = Clock::now();
-    Srgb8Image ov9d_ref;
-    ov9d->measure(opt.ref_spp, 1, &ov9d_ref, 1, pf);  // seed 1: the sweep's frames use seed 0
+    ov9d->measure(opt.ref_spp, 1, &refs.ov9d, 1, pf);  // seed 1: the sweep's frames use seed 0
     std::printf("ov9d reference: %d spp in %.1f s, mean level %.2f\n", opt.ref_spp,
-                seconds_since(t0), mean_level(ov9d_ref));
-    CyclesSetup setup{opt.blender, opt.script, opt.mesh, opt.out_dir};
-    setup.filter = filter;
+                seconds_since(t0), mean_level(refs.ov9d));
     const CyclesRun cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
+    refs.cycles = cycles_ref.image;
     std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n", opt.cycles_ref_spp,
-                cycles_ref.render_s, mean_level(cycles_ref.image));
-    const Srgb8Image common = mean_image(ov9d_ref, cycles_ref.image);
+                cycles_ref.render_s, mean_level(refs.cycles));
+    refs.common = mean_image(refs.ov9d, refs.cycles);
     std::printf(
         "references apart: RMSE %.3f levels (each reference's own noise is about its RMSE at its "
         "sample count; the common reference is their mean)\n",
-        rmse_levels(ov9d_ref, cycles_ref.image));
+        rmse_levels(refs.ov9d, refs.cycles));
+    return refs;
+}
+
+void adaptive_equal_quality(const Options& opt, const std::string& filter, const PixelFilter& pf,
+                            const CyclesSetup& fixed_setup, const References& refs,
+                            Ov9dFrame* ov9d);
+
+// Both renderers at `filter`: their references, how far apart those are, the sweep, and the
+// equal-quality table against each renderer's own reference and against the common one; then
+// the same with adaptive sampling on both.
+void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* ov9d) {
+    const PixelFilter pf = pixel_filter_of(filter);
+    std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
+    const CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
+    const References refs = render_references(opt, setup, pf, ov9d);
+    const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles, &common = refs.common;
 
     Sweeps sw;
     std::vector<int> sweep = opt.spp;
@@ -186,7 +232,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
             sw.cycles.push_back(run_cycles(setup, sweep[i], 0));
             const CyclesRun& c = sw.cycles.back();
             for (const std::string& v :
-                 {fmt(c.render_s), fmt(c.sampling_s), fmt(rmse_levels(c.image, cycles_ref.image)),
+                 {fmt(c.render_s), fmt(c.sampling_s), fmt(rmse_levels(c.image, cycles_ref)),
                   fmt(rmse_levels(c.image, common))})
                 row.push_back(v);
         }
@@ -203,7 +249,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
     for (size_t i = 0; i < sw.cycles.size(); ++i)
         for (const bool own : {true, false}) {
             const CyclesRun& c = sw.cycles[i];
-            const double target = rmse_levels(c.image, own ? cycles_ref.image : common);
+            const double target = rmse_levels(c.image, own ? cycles_ref : common);
             const double t = seconds_to_reach(own ? sw.ov9d_own : sw.ov9d_common, target);
             const double by_render = c.render_s / t, by_sampling = c.sampling_s / t;
             const bool ok = std::isfinite(t);
@@ -220,6 +266,65 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
                                                      {"ratio_render_s", fmt(by_render, 4)},
                                                      {"ratio_sampling_s", fmt(by_sampling, 4)}});
         }
+    eq.print();
+    if (!opt.adaptive.empty()) adaptive_equal_quality(opt, filter, pf, setup, refs, ov9d);
+}
+
+// Adaptive sampling on both renderers, against the same references: ov9d's sweep of thresholds
+// gives (time, RMSE) points, and for each Cycles run at its threshold ov9d's time to the same
+// RMSE is read off that sweep as for fixed sample counts.
+void adaptive_equal_quality(const Options& opt, const std::string& filter, const PixelFilter& pf,
+                            const CyclesSetup& fixed_setup, const References& refs,
+                            Ov9dFrame* ov9d) {
+    std::vector<double> thresholds = opt.adaptive;
+    std::sort(thresholds.begin(), thresholds.end(), std::greater<>());  // ascending time
+    std::vector<SweepPoint> own, common;
+    Table table(
+        {"ov9d threshold", "mean spp (traced px)", "ov9d frame s", "RMSE own", "RMSE common"});
+    for (size_t i = 0; i < thresholds.size(); ++i) {
+        AdaptiveSampling a;
+        a.noise_threshold = thresholds[i];
+        a.min_spp = opt.adaptive_min_spp;
+        Srgb8Image img;
+        double mean_spp = 0;
+        const FrameTimes t = ov9d->measure(opt.adaptive_max_spp, 2, &img, 0, pf, a, &mean_spp);
+        // The sweep's order stands in for spp: seconds_to_reach brackets by it.
+        own.push_back({int(i), t.total(), rmse_levels(img, refs.ov9d)});
+        common.push_back({int(i), t.total(), rmse_levels(img, refs.common)});
+        table.add({fmt(thresholds[i]), fmt(mean_spp), fmt(t.total()), fmt(own.back().rmse),
+                   fmt(common.back().rmse)});
+    }
+    std::printf("\nAdaptive sampling, ov9d (at most %d spp, checks from %d):\n",
+                opt.adaptive_max_spp, opt.adaptive_min_spp);
+    table.print();
+
+    CyclesSetup setup = fixed_setup;
+    setup.adaptive_threshold = opt.cycles_threshold;
+    Table eq({"Cycles threshold / max spp", "reference", "RMSE", "Cycles sampling s",
+              "ov9d full frame s", "ratio (sampling)"});
+    for (const int max_spp : opt.cycles_adaptive_max) {
+        const CyclesRun c = run_cycles(setup, max_spp, 0);
+        for (const bool use_own : {true, false}) {
+            const double target = rmse_levels(c.image, use_own ? refs.cycles : refs.common);
+            const double t = seconds_to_reach(use_own ? own : common, target);
+            const bool ok = std::isfinite(t);
+            eq.add({fmt(opt.cycles_threshold) + " / " + std::to_string(max_spp),
+                    use_own ? "own" : "common", fmt(target), fmt(c.sampling_s), ok ? fmt(t) : "–",
+                    ok ? fmt(c.sampling_s / t) : "–"});
+            print_bench_line("frame_adaptive_equal_quality",
+                             {{"filter", filter},
+                              {"reference", use_own ? "own" : "common"},
+                              {"cycles_threshold", fmt(opt.cycles_threshold, 4)},
+                              {"cycles_max_spp", std::to_string(max_spp)},
+                              {"rmse", fmt(target, 4)},
+                              {"cycles_sampling_s", fmt(c.sampling_s, 4)},
+                              {"ov9d_frame_s", fmt(t, 4)},
+                              {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
+        }
+    }
+    std::printf(
+        "\nEqual quality with adaptive sampling on both (ov9d's time read off its "
+        "threshold sweep):\n");
     eq.print();
 }
 
@@ -283,6 +388,15 @@ int main(int argc, char** argv) {
     app.add_option("--blender", opt.blender, "Blender executable");
     app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
     app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
+        ->delimiter(',');
+    app.add_option("--adaptive", opt.adaptive,
+                   "ov9d's adaptive noise thresholds, comma-separated ('' skips adaptive)")
+        ->delimiter(',');
+    app.add_option("--adaptive-max-spp", opt.adaptive_max_spp, "ov9d adaptive: most spp");
+    app.add_option("--adaptive-min-spp", opt.adaptive_min_spp, "ov9d adaptive: first check");
+    app.add_option("--cycles-threshold", opt.cycles_threshold, "Cycles' noise threshold");
+    app.add_option("--cycles-adaptive-max", opt.cycles_adaptive_max,
+                   "Cycles adaptive: most spp per run, comma-separated")
         ->delimiter(',');
     CLI11_PARSE(app, argc, argv);
     try {

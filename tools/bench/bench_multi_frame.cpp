@@ -140,7 +140,8 @@ int run(const Options& opt) {
     std::vector<CyclesRun> cycles_runs;
     std::optional<CyclesRun> cycles_ref;
     if (cycles) {
-        const CyclesSetup setup{opt.blender, opt.script, export_for_blender(opt, s), opt.out_dir};
+        const CyclesSetup setup =
+            cycles_setup(opt.blender, opt.script, export_for_blender(opt, s), opt.out_dir);
         cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
         std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n",
                     opt.cycles_ref_spp, cycles_ref->render_s, mean_level(cycles_ref->image));

@@ -196,7 +196,8 @@ int run(const Options& opt) {
     std::optional<CyclesSetup> cycles_setup;
     std::optional<CyclesRun> cycles_ref;
     if (!opt.no_cycles && blender_available(opt.blender)) {
-        cycles_setup = CyclesSetup{opt.blender, opt.script, opt.mesh, opt.out_dir, opt.filter};
+        cycles_setup =
+            ::ov9d::bench::cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, opt.filter);
         cycles_ref = run_cycles(*cycles_setup, opt.cycles_ref_spp, 1);
         std::printf("Cycles reference: %d spp, render_s %.1f, process %.1f s, mean level %.2f\n",
                     opt.cycles_ref_spp, cycles_ref->render_s, cycles_ref->process_s,

@@ -16,6 +16,8 @@ struct CyclesSetup {
     // "box1" (a 1-pixel box, ov9d's default) or "bh1.5" (Blackman–Harris of 1.5 px, Cycles'
     // default) passed to the script as --filter; "" leaves the script's own choice.
     std::string filter;
+    // > 0: Cycles' adaptive sampling at this noise threshold, the run's spp its most per pixel.
+    double adaptive_threshold = 0;
 };
 
 struct CyclesRun {
@@ -26,6 +28,10 @@ struct CyclesRun {
     Srgb8Image image;
     std::string png;
 };
+
+CyclesSetup cycles_setup(const std::string& blender, const std::string& script,
+                         const std::string& mesh, const std::string& out_dir,
+                         const std::string& filter = "");
 
 // Renders one frame at `spp` with the Standard view transform and `seed`; throws ov9d::Error
 // (with Blender's output) if it fails.

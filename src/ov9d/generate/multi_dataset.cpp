@@ -19,6 +19,7 @@
 #include "ov9d/generate/asset_folders.h"
 #include "ov9d/generate/capture_camera.h"
 #include "ov9d/generate/dataset_session.h"
+#include "ov9d/generate/image_render_settings.h"
 #include "ov9d/generate/object_library.h"
 #include "ov9d/generate/room.h"
 #include "ov9d/generate/scene_physics.h"
@@ -67,13 +68,7 @@ struct MultiRun {
 };
 
 RenderSettings render_settings(const MultiRecipe& recipe, int scene_index, int capture) {
-    RenderSettings settings;
-    settings.spp = recipe.spp;
-    settings.max_depth = recipe.max_depth;
-    settings.clamp_indirect = float(recipe.clamp_indirect);
-    settings.filter =
-        PixelFilter(parse_pixel_filter_kind(recipe.pixel_filter), recipe.pixel_filter_width);
-    settings.seed = recipe.seed;
+    RenderSettings settings = render_settings_of(recipe);
     settings.frame_key = hash_keys({std::uint64_t(scene_index), std::uint64_t(capture)});
     settings.lights_visible_to_camera = true;
     return settings;

@@ -2,6 +2,7 @@
 
 #include "ov9d/core/rng.h"
 #include "ov9d/generate/ground_plane.h"
+#include "ov9d/generate/image_render_settings.h"
 
 namespace ov9d {
 
@@ -31,12 +32,7 @@ SingleFrame::SingleFrame(const EmbreeDevice& device, const SingleRecipe& recipe,
     setup_.environment = &*environment_;
     set_background(recipe, view, assets);
 
-    settings_.spp = recipe.spp;
-    settings_.max_depth = recipe.max_depth;
-    settings_.clamp_indirect = float(recipe.clamp_indirect);
-    settings_.filter =
-        PixelFilter(parse_pixel_filter_kind(recipe.pixel_filter), recipe.pixel_filter_width);
-    settings_.seed = recipe.seed;
+    settings_ = render_settings_of(recipe);
     settings_.frame_key = hash_keys({object_key, std::uint64_t(view_index)});
     settings_.lights_visible_to_camera = false;  // a dataset shows the object, not the studio
 }

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "ov9d/core/error.h"
 #include "ov9d/core/log.h"
+#include "ov9d/render/adaptive_sampling.h"
 #include "ov9d/render/bsdf.h"
 #include "ov9d/render/coverage.h"
 #include "ov9d/render/embree_ray.h"
@@ -242,7 +244,14 @@ struct DroppedTally {
     }
 };
 
-// One pixel's estimate: the mean of its samples. A sample whose radiance is not finite (NaN or
+// A pixel's running estimate: the sum of its samples so far and how many it took, with their
+// moments when sampling adaptively.
+struct PixelSums {
+    Rgb sum = Rgb::Zero();
+    int taken = 0;
+};
+
+// One pixel's estimate is the mean of its samples. A sample whose radiance is not finite (NaN or
 // infinite) is a bug or a broken asset, not noise: it counts as black, and is tallied so the
 // caller can report it.
 struct PixelRenderer {
@@ -251,31 +260,138 @@ struct PixelRenderer {
     bool background_exact;              // the background is known without sampling
     const RenderSettings& settings;
 
-    Rgb render(int x, int y, DroppedTally* dropped) const {
+    // Whether the pixel needs samples at all; if not, `value` is what it shows.
+    bool needs_samples(int x, int y, Rgb* value) const {
         const size_t p = size_t(y) * tracer.width() + x;
-        if (!covered[p] && background_exact) {
-            // Nothing but the background can be seen here: exact without sampling.
-            const Rgb bg = tracer.background(Vec3::UnitZ(), x, y);
-            if (bg.allFinite()) return bg;
-            dropped->add(p, 0, settings.spp);
-            return Rgb::Zero();
-        }
+        if (covered[p] || !background_exact) return true;
+        // Nothing but the background can be seen here: exact without sampling.
+        *value = tracer.background(Vec3::UnitZ(), x, y);
+        return false;
+    }
+
+    // Samples [from, to) of pixel (x, y), added to `sums` (and `moments`, if given).
+    void add_samples(int x, int y, int from, int to, PixelSums* sums, PixelMoments* moments,
+                     DroppedTally* dropped) const {
+        const size_t p = size_t(y) * tracer.width() + x;
         const PixelDimensionHashes hashes(
             hash_keys({settings.seed, std::uint64_t(RngPurpose::PixelSamples), settings.frame_key,
                        std::uint64_t(x), std::uint64_t(y)}));
-        Rgb sum = Rgb::Zero();
-        for (int s = 0; s < settings.spp; ++s) {
+        for (int s = from; s < to; ++s) {
             PixelSampler sampler(hashes, std::uint32_t(s));
             // Uncovered pixels see the environment only: look it up, trace nothing.
             const Rgb L =
                 covered[p] ? tracer.trace(x, y, sampler) : tracer.trace_background(x, y, sampler);
-            if (L.allFinite())
-                sum += L;
+            const bool finite = L.allFinite();
+            if (finite)
+                sums->sum += L;
             else
                 dropped->add(p, s);
+            if (moments) moments->add(finite ? L : Rgb::Zero());
         }
-        return sum / float(settings.spp);
+        sums->taken = to;
     }
+};
+
+// The image in passes of samples: every pixel takes the first min_spp, then the pixels still
+// active take as many again, doubling, up to spp (one pass of spp without adaptive sampling).
+// After each pass a pixel converges once its error is below the threshold, and stays active
+// while it or one of its 8 neighbours has not converged, as Cycles keeps a pixel's neighbours
+// going: a silhouette that a pixel's first samples all missed is found by the noisy pixels
+// beside it. The passes are barriers and each pixel's samples depend only on (pixel, sample),
+// so the image is the same whatever the thread count.
+class SamplePasses {
+  public:
+    SamplePasses(const PixelRenderer& pixels, int width, int height)
+        : pixels_(pixels),
+          W_(width),
+          H_(height),
+          sums_(size_t(width) * height),
+          active_(size_t(width) * height, 1) {
+        if (pixels.settings.adaptive.enabled()) moments_.resize(sums_.size());
+    }
+
+    // Renders every pass into `img`; returns the non-finite samples, merged in a fixed order.
+    DroppedTally run(RgbImage* img) {
+        const RenderSettings& st = pixels_.settings;
+        for (int y = 0; y < H_; ++y)
+            for (int x = 0; x < W_; ++x) {
+                const size_t p = size_t(y) * W_ + x;
+                Rgb value;
+                if (pixels_.needs_samples(x, y, &value)) continue;
+                active_[p] = 0;
+                img->linear[p] = value;
+                if (!value.allFinite()) {
+                    img->linear[p] = Rgb::Zero();
+                    exact_dropped_.add(p, 0, st.spp);
+                }
+            }
+        DroppedTally total = exact_dropped_;
+        for (int from = 0, to = st.adaptive.pass_end(0, st.spp);;) {
+            total_merge(pass(from, to), &total);
+            if (to >= st.spp || !update_active()) break;
+            from = to;
+            to = st.adaptive.pass_end(from, st.spp);
+        }
+        for (size_t p = 0; p < sums_.size(); ++p) {
+            if (sums_[p].taken == 0) continue;
+            img->linear[p] = sums_[p].sum / float(sums_[p].taken);
+            img->samples_per_pixel[p] = sums_[p].taken;
+        }
+        return total;
+    }
+
+  private:
+    static void total_merge(const std::vector<DroppedTally>& tiles, DroppedTally* total) {
+        for (const DroppedTally& tile : tiles) total->merge(tile);
+    }
+
+    // Samples [from, to) of every active pixel, tile by tile in parallel.
+    std::vector<DroppedTally> pass(int from, int to) {
+        const int tiles_x = (W_ + kTile - 1) / kTile, tiles_y = (H_ + kTile - 1) / kTile;
+        std::vector<DroppedTally> dropped(size_t(tiles_x) * tiles_y);
+        tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
+            for (int tile = range.begin(); tile != range.end(); ++tile) {
+                const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
+                for (int y = ty; y < std::min(H_, ty + kTile); ++y)
+                    for (int x = tx; x < std::min(W_, tx + kTile); ++x) {
+                        const size_t p = size_t(y) * W_ + x;
+                        if (!active_[p]) continue;
+                        pixels_.add_samples(x, y, from, to, &sums_[p],
+                                            moments_.empty() ? nullptr : &moments_[p],
+                                            &dropped[size_t(tile)]);
+                    }
+            }
+        });
+        return dropped;
+    }
+
+    // Converged pixels, then the dilation described above; false once none is left active.
+    bool update_active() {
+        const double threshold = pixels_.settings.adaptive.noise_threshold;
+        std::vector<std::uint8_t> unconverged(active_.size(), 0);
+        for (size_t p = 0; p < active_.size(); ++p)
+            unconverged[p] = active_[p] && !(moments_[p].relative_error() < threshold);
+        bool any = false;
+        for (int y = 0; y < H_; ++y)
+            for (int x = 0; x < W_; ++x) {
+                std::uint8_t& a = active_[size_t(y) * W_ + x];
+                if (!a) continue;
+                bool keep = false;
+                for (int ny = std::max(0, y - 1); ny <= std::min(H_ - 1, y + 1) && !keep; ++ny)
+                    for (int nx = std::max(0, x - 1); nx <= std::min(W_ - 1, x + 1); ++nx)
+                        keep |= unconverged[size_t(ny) * W_ + nx] != 0;
+                a = keep;
+                any |= keep;
+            }
+        return any;
+    }
+
+    const PixelRenderer& pixels_;
+    int W_, H_;
+    std::vector<PixelSums> sums_;
+    std::vector<PixelMoments> moments_;  // adaptive sampling only
+    std::vector<std::uint8_t> active_;   // still taking samples
+    DroppedTally exact_dropped_;         // exact backgrounds that were not finite
 };
 
 // One line per frame, however many samples were dropped.
@@ -306,6 +422,10 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
         throw Error("camera", "focal lengths must be positive and finite");
     if (settings.spp < 1) throw Error("render", "samples per pixel must be at least 1");
     if (settings.max_depth < 1) throw Error("render", "max depth must be at least 1");
+    if (settings.adaptive.enabled() && settings.adaptive.min_spp < 1)
+        throw Error("render", "adaptive sampling's minimum samples per pixel must be at least 1");
+    if (!(settings.adaptive.noise_threshold >= 0))
+        throw Error("render", "adaptive sampling's noise threshold must not be negative");
     if (background.kind == Background::Kind::Image &&
         (!background.image || background.image->size() != size_t(W) * H))
         throw Error("render", "background image does not match the frame size");
@@ -314,30 +434,24 @@ RgbImage render_rgb(const FrameScene& scene, const Camera& camera, const LightSe
     img.width = W;
     img.height = H;
     img.linear.assign(size_t(W) * H, Rgb::Zero());
+    img.samples_per_pixel.assign(size_t(W) * H, 0);
     const PixelRenderer pixels{
         PathTracer(scene, camera, lights, environment, background, settings),
         projected_coverage(scene, camera, true),
         background.kind != Background::Kind::Environment || environment.is_constant(), settings};
-    const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
-    std::vector<DroppedTally> dropped(size_t(tiles_x) * tiles_y);
-
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
-        for (int tile = range.begin(); tile != range.end(); ++tile) {
-            const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
-            for (int y = ty; y < std::min(H, ty + kTile); ++y)
-                for (int x = tx; x < std::min(W, tx + kTile); ++x)
-                    img.linear[size_t(y) * W + x] = pixels.render(x, y, &dropped[tile]);
-        }
-    });
-
-    // Tiles merge in a fixed order, so the count and the first pixel ignore the thread count.
-    DroppedTally total;
-    for (const DroppedTally& tile : dropped) total.merge(tile);
+    // Tiles and passes merge in a fixed order, so the count and the first pixel ignore the
+    // thread count.
+    const DroppedTally total = SamplePasses(pixels, W, H).run(&img);
     img.dropped_samples = total.count;
     if (total.count > 0) {
         img.first_dropped_x = int(total.first_pixel % size_t(W));
         img.first_dropped_y = int(total.first_pixel / size_t(W));
-        warn_dropped(img, total.first_sample, std::int64_t(W) * H * settings.spp);
+        // Of the samples drawn: fewer than W·H·spp where adaptive sampling stopped pixels early.
+        std::int64_t drawn = std::int64_t(W) * H * settings.spp;
+        if (settings.adaptive.enabled())
+            drawn = std::accumulate(img.samples_per_pixel.begin(), img.samples_per_pixel.end(),
+                                    std::int64_t(0));
+        warn_dropped(img, total.first_sample, std::max(drawn, total.count));
     }
     return img;
 }

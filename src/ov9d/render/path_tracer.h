@@ -1,13 +1,15 @@
 // The RGB pass: unidirectional path tracing with next-event estimation and multiple importance
-// sampling (power heuristic), Russian roulette, a box pixel filter. Each pixel's samples depend
-// only on (seed, frame key, pixel, sample), and tiles run in parallel on oneTBB, so any thread
-// count gives the same bytes.
+// sampling (power heuristic), Russian roulette, a box or Blackman–Harris pixel filter and, if
+// asked, adaptive sampling. Each pixel's samples depend only on (seed, frame key, pixel,
+// sample), and how many it takes only on those samples, and tiles run in parallel on oneTBB, so
+// any thread count gives the same bytes.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "ov9d/core/camera.h"
+#include "ov9d/render/adaptive_sampling.h"
 #include "ov9d/render/color.h"
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_scene.h"
@@ -25,6 +27,7 @@ struct RenderSettings {
     float clamp_indirect = 0;     // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
     bool lights_visible_to_camera = true;  // false: rect lights only light, as Cycles' lamps
     PixelFilter filter;                    // where in the image plane a pixel's samples fall
+    AdaptiveSampling adaptive;             // off by default; on, spp is the most a pixel takes
 };
 
 // What camera rays that leave the scene see: the environment itself, a constant colour, or an
@@ -43,6 +46,9 @@ struct RgbImage {
     // broken asset, never noise. render_rgb warns once per frame when there are any.
     std::int64_t dropped_samples = 0;
     int first_dropped_x = -1, first_dropped_y = -1;  // first such pixel in row-major order
+    // Samples each pixel took, row-major: spp, or fewer where adaptive sampling stopped early;
+    // 0 where the pixel sees only a background known without sampling.
+    std::vector<int> samples_per_pixel;
 
     // 8-bit sRGB, 3 channels interleaved.
     std::vector<std::uint8_t> srgb8() const;

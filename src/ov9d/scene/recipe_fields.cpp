@@ -134,6 +134,16 @@ void read_render_settings(JsonReader& o, ImageRecipe* r) {
             f.fail("type", "must be 'box' or 'blackman_harris'");
         }
     }
+    if (o.has("adaptive_sampling")) {
+        JsonReader a = o.child("adaptive_sampling");
+        r->noise_threshold = a.number("noise_threshold");
+        if (!(r->noise_threshold > 0 && r->noise_threshold <= 1))
+            a.fail("noise_threshold", "must be in (0, 1] (Cycles' default is 0.01)");
+        r->adaptive_min_spp = a.integer("min_spp", r->adaptive_min_spp);
+        if (r->adaptive_min_spp < 2 || r->adaptive_min_spp > r->spp)
+            a.fail("min_spp", "must be in [2, spp] (spp = " + std::to_string(r->spp) +
+                                  "): a pixel needs two samples for a variance");
+    }
     r->depth_scale = o.number("depth_scale", r->depth_scale);
     if (!(r->depth_scale > 0)) o.fail("depth_scale", "must be positive");
     r->rgb = o.string("rgb", r->rgb);
@@ -218,6 +228,9 @@ void add_render_settings_json(const ImageRecipe& r, Json& object) {
     // key existed, which their run.json holds, still read back to the same JSON.
     if (r.pixel_filter != "box")
         object["pixel_filter"] = {{"type", r.pixel_filter}, {"width", r.pixel_filter_width}};
+    if (r.noise_threshold > 0)
+        object["adaptive_sampling"] = {{"noise_threshold", r.noise_threshold},
+                                       {"min_spp", r.adaptive_min_spp}};
     object["depth_scale"] = r.depth_scale;
     object["rgb"] = r.rgb;
     object["seed"] = r.seed;

@@ -50,6 +50,11 @@ struct ImageRecipe {
     // "box" (width 1, the default) or "blackman_harris" (Cycles' default, width 1.5).
     std::string pixel_filter = "box";
     double pixel_filter_width = 1;
+    // Adaptive sampling (render/adaptive_sampling.h) when the threshold is above 0: pixels stop
+    // once their error is below it (Cycles' and BlenderProc's default threshold is 0.01), checked
+    // from adaptive_min_spp samples on; spp is then the most a pixel takes.
+    double noise_threshold = 0;
+    int adaptive_min_spp = 16;
     double depth_scale = 0.1;  // mm per depth PNG unit
     std::string rgb = "jpg";   // "jpg" (quality 95) or "png"
     std::uint64_t seed = 0;
@@ -67,7 +72,8 @@ Range read_integer_range(JsonReader& o, const char* key, const Range& fallback, 
 ColorRange read_color_range(JsonReader& o, const char* key, const ColorRange& fallback);
 // "preset" (ycbv), or "K" with "width" and "height"; the preset at another size scales K.
 Camera read_camera(JsonReader o);
-// spp, max_depth, clamp_indirect, pixel_filter, depth_scale, rgb and seed of `o` into `image`
+// spp, max_depth, clamp_indirect, pixel_filter, adaptive_sampling, depth_scale, rgb and seed of
+// `o` into `image`
 // (not camera).
 void read_render_settings(JsonReader& o, ImageRecipe* image);
 // radius_mm, elevation_deg and elevation_sampling of `o`; elevations within [0, 90], above 0
