@@ -20,7 +20,7 @@ trap '"$src/tests/slurm/one_node_cluster.sh" stop "$cluster"; rm -rf "$work"' EX
 "$src/tests/slurm/one_node_cluster.sh" start "$cluster"
 
 cat >"$work/recipe.json" <<'JSON'
-{"views": 12, "camera": {"width": 160, "height": 120}, "spp": 16, "rgb": "png", "seed": 21}
+{"views": 12, "camera": {"width": 160, "height": 120}, "spp": 128, "rgb": "png", "seed": 21}
 JSON
 export OV9D=$ov9d UNITS=4 OBJECTS=$src/examples/objects RECIPE=$work/recipe.json
 export ANNOTATIONS=$src/annotations
@@ -61,7 +61,12 @@ for _ in $(seq 1 300); do
     sleep 0.2
 done
 [ $running = yes ] || { echo "unit 1 never ran (state '$(job_state "${array}_1")')" >&2; exit 1; }
-sleep 0.5  # into its frames, so the rerun resumes a unit half written
+# Into its frames (the first one written), so the rerun resumes a unit half written; a unit takes
+# about a second at the recipe's 128 spp, a frame a tenth of that.
+for _ in $(seq 1 300); do
+    [ "$(find "$WORK/unit_1" -name '*.png' 2>/dev/null | wc -l)" -ge 1 ] && break
+    sleep 0.05
+done
 scancel "${array}_1"
 echo "cancelled unit 1 while RUNNING; its folder held $(find "$WORK/unit_1" -name '*.png' 2>/dev/null | wc -l) PNGs"
 wait_jobs "$array,$merge"

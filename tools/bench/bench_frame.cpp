@@ -64,10 +64,14 @@ struct Options {
     // Adaptive sampling on both: ov9d's noise thresholds swept (at most adaptive_max_spp per
     // pixel, checks from adaptive_min_spp), against Cycles at BlenderProc's threshold 0.01 with
     // each of cycles_adaptive_max as its most samples (BOP's recipes cap at 50). Empty: skipped.
-    std::vector<double> adaptive{0.08, 0.04, 0.02, 0.01, 0.005};
+    std::vector<double> adaptive{0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
     int adaptive_max_spp = 1024, adaptive_min_spp = 16;
     double cycles_threshold = 0.01;
     std::vector<int> cycles_adaptive_max{50, 1024};
+    // Both renderers with a plain Lambert surface (the mesh's texture, no specular lobe): the
+    // one material whose model is the same in both (Cycles' Diffuse BSDF at roughness 0), so
+    // their references can agree within noise.
+    bool lambert = false;
 };
 
 PixelFilter pixel_filter_of(const std::string& name) {
@@ -99,6 +103,8 @@ class Ov9dFrame {
     explicit Ov9dFrame(const Options& opt)
         : opt_(opt), model_(load_model(opt.mesh, opt.scale_to_mm)), camera_(blender_camera()) {
         frame_ = cycles_frame(blender_world_from_model(opt.mesh), model_.info.bbox_size_mm);
+        if (opt.lambert)
+            for (Material& m : model_.mesh.materials) m.specular_weight = 0;  // no specular lobe
         shape_.emplace(device_, model_.mesh);
         env_.emplace(frame_.world_radiance);
         layout_.root = opt.out_dir + "/dataset";
@@ -212,13 +218,16 @@ void adaptive_equal_quality(const Options& opt, const std::string& filter, const
 void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* ov9d) {
     const PixelFilter pf = pixel_filter_of(filter);
     std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
-    const CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
+    CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
+    setup.lambert = opt.lambert;
     const References refs = render_references(opt, setup, pf, ov9d);
     const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles, &common = refs.common;
 
     Sweeps sw;
+    // One point beyond each end, so Cycles' RMSEs stay inside ov9d's range.
     std::vector<int> sweep = opt.spp;
-    sweep.push_back(2 * opt.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
+    if (sweep.front() >= 2) sweep.insert(sweep.begin(), sweep.front() / 2);
+    sweep.push_back(2 * opt.spp.back());
     Table table({"spp", "ov9d frame s", "ov9d RMSE own", "ov9d RMSE common", "Cycles render_s",
                  "Cycles sampling s", "Cycles RMSE own", "Cycles RMSE common"});
     for (size_t i = 0; i < sweep.size(); ++i) {
@@ -228,7 +237,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
         sw.ov9d_common.push_back({sweep[i], t.total(), rmse_levels(img, common)});
         std::vector<std::string> row{std::to_string(sweep[i]), fmt(t.total()),
                                      fmt(sw.ov9d_own.back().rmse), fmt(sw.ov9d_common.back().rmse)};
-        if (i < opt.spp.size()) {
+        if (std::find(opt.spp.begin(), opt.spp.end(), sweep[i]) != opt.spp.end()) {
             sw.cycles.push_back(run_cycles(setup, sweep[i], 0));
             const CyclesRun& c = sw.cycles.back();
             for (const std::string& v :
@@ -382,11 +391,15 @@ int main(int argc, char** argv) {
     app.add_option("--ref-spp", opt.ref_spp, "ov9d reference sample count");
     app.add_option("--cycles-ref-spp", opt.cycles_ref_spp, "Cycles reference sample count");
     app.add_option("--clamp-indirect", opt.clamp_indirect, "ov9d's clamp (Cycles' default 10)");
+    app.add_option("--max-depth", opt.max_depth,
+                   "ov9d's surface interactions per path (6 = "
+                   "Cycles' max_bounces 4; 2: direct light only)");
     app.add_option("--runs", opt.runs, "runs per stage-share measurement");
     app.add_option("--rgb", opt.rgb, "RGB file type: .jpg (the recipe's) or .png");
     app.add_option("--out", opt.out_dir, "scratch folder (emptied first)");
     app.add_option("--blender", opt.blender, "Blender executable");
     app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
+    app.add_flag("--lambert", opt.lambert, "both renderers with a Lambert surface (same model)");
     app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
         ->delimiter(',');
     app.add_option("--adaptive", opt.adaptive,

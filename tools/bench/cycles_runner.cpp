@@ -38,17 +38,17 @@ CyclesSetup cycles_setup(const std::string& blender, const std::string& script,
 CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
     const std::string adaptive =
         setup.adaptive_threshold > 0 ? fmt(setup.adaptive_threshold, 3) : std::string();
-    const std::string dir = setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" +
-                            std::to_string(seed) +
-                            (setup.filter.empty() ? "" : "_" + setup.filter) +
-                            (adaptive.empty() ? "" : "_adaptive" + adaptive);
+    const std::string dir =
+        setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" + std::to_string(seed) +
+        (setup.filter.empty() ? "" : "_" + setup.filter) +
+        (adaptive.empty() ? "" : "_adaptive" + adaptive) + (setup.lambert ? "_lambert" : "");
     std::filesystem::create_directories(dir);
-    const std::string command = shell_quote(setup.blender) + " -b --factory-startup --python " +
-                                shell_quote(setup.script) + " -- " + shell_quote(setup.mesh) + " " +
-                                shell_quote(dir) + " " + std::to_string(spp) +
-                                " --standard --seed " + std::to_string(seed) +
-                                (setup.filter.empty() ? "" : " --filter " + setup.filter) +
-                                (adaptive.empty() ? "" : " --adaptive " + adaptive);
+    const std::string command =
+        shell_quote(setup.blender) + " -b --factory-startup --python " + shell_quote(setup.script) +
+        " -- " + shell_quote(setup.mesh) + " " + shell_quote(dir) + " " + std::to_string(spp) +
+        " --standard --seed " + std::to_string(seed) +
+        (setup.filter.empty() ? "" : " --filter " + setup.filter) +
+        (adaptive.empty() ? "" : " --adaptive " + adaptive) + (setup.lambert ? " --lambert" : "");
     std::string output;
     const auto t0 = Clock::now();
     const int status = run_command(command, &output);

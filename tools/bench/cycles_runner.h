@@ -18,6 +18,7 @@ struct CyclesSetup {
     std::string filter;
     // > 0: Cycles' adaptive sampling at this noise threshold, the run's spp its most per pixel.
     double adaptive_threshold = 0;
+    bool lambert = false;  // the script's --lambert: a Diffuse BSDF instead of its Principled
 };
 
 struct CyclesRun {

@@ -65,13 +65,19 @@ class PathTracer {
     int width() const { return cam_.width; }
 
     Rgb trace_background(int x, int y, PixelSampler& sampler) const {
-        return background(camera_dir(x, y, sampler), x, y);
+        const Eigen::Vector4d u0 = sampler.next_4d();
+        return background(camera_dir(x, y, Vec2(u0[0], u0[1])), x, y);
     }
 
     // One sample of the radiance arriving through pixel (x, y).
     Rgb trace(int x, int y, PixelSampler& sampler) const {
         PathState path;
-        path.dir = camera_dir(x, y, sampler);
+        // The camera ray's position in the pixel and the first light sample's position on the
+        // light from one 4D point: jointly stratified, so a pixel whose texture varies across it
+        // does not lose the light samples' stratification to their random pairing with it.
+        const Eigen::Vector4d u0 = sampler.next_4d();
+        path.dir = camera_dir(x, y, Vec2(u0[0], u0[1]));
+        Vec2 u_first_light(u0[2], u0[3]);
         Rgb L = Rgb::Zero();
         for (int depth = 0;; ++depth) {
             const RTCRayHit rh = intersect(path, depth);
@@ -96,15 +102,17 @@ class PathTracer {
             if (depth + 1 >= settings_.max_depth) break;
 
             const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);
-            L += clamped(sample_ld(sp, bsdf, path.beta, sampler), depth);
+            L += clamped(
+                sample_ld(sp, bsdf, path.beta, sampler, depth == 0 ? &u_first_light : nullptr),
+                depth);
             if (!sample_next_vertex(bsdf, sp, depth, sampler, &path)) break;
         }
         return L;
     }
 
   private:
-    Vec3 camera_dir(int x, int y, PixelSampler& sampler) const {
-        const Vec2 offset = settings_.filter.sample(sampler.next_2d());
+    Vec3 camera_dir(int x, int y, const Vec2& u) const {
+        const Vec2 offset = settings_.filter.sample(u);
         return camera_ray_dir(cam_, x + offset.x(), y + offset.y()).normalized();
     }
 
@@ -152,10 +160,10 @@ class PathTracer {
     // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
     // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products, and always
     // draws the same two sampler dimensions.
-    Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta,
-                  PixelSampler& sampler) const {
+    Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta, PixelSampler& sampler,
+                  const Vec2* u_position = nullptr) const {
         const double u_light = sampler.next_1d();
-        const Vec2 u_light2 = sampler.next_2d();
+        const Vec2 u_light2 = u_position ? *u_position : sampler.next_2d();
         LightSample ls;
         if (!lights_.sample(sp.p, u_light, u_light2, &ls)) return Rgb::Zero();
         const Rgb f = bsdf.eval(ls.wi);

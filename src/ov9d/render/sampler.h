@@ -1,7 +1,9 @@
 // Per-pixel sample points: Owen-scrambled Sobol (0,2)-sequence points, one independent
 // dimension pair per use and a shuffled sample order per pixel and pair (Burley 2020's
-// "shuffled scrambled Sobol"). Every value is a pure function of (key, sample index, dimension),
-// so a pixel's samples never depend on which thread or tile draws them.
+// "shuffled scrambled Sobol"), and one 4D Sobol point where two pairs must be stratified
+// jointly (the camera ray's position in the pixel with its first light sample). Every value is
+// a pure function of (key, sample index, dimension), so a pixel's samples never depend on which
+// thread or tile draws them.
 #pragma once
 
 #include <cstdint>
@@ -31,12 +33,39 @@ inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
     return reverse_bits32(x);
 }
 
-// Second Sobol dimension (the first is the bit-reversed index).
+// Sobol dimensions 1, 2 and 3 (dimension 0 is the bit-reversed index): Joe and Kuo's primitive
+// polynomials x + 1, x² + x + 1 and x³ + x + 1 with initial direction numbers 1; 1, 3; 1, 3, 1.
+// A point is the XOR of its generator matrix's columns for the index's set bits, looked up a
+// byte at a time: every sample of every pixel draws these.
+class SobolTables {
+  public:
+    constexpr SobolTables() : bytes_() {
+        std::uint32_t m[3][33] = {{0, 1}, {0, 1, 3}, {0, 1, 3, 1}};
+        for (int i = 2; i <= 32; ++i) m[0][i] = (2 * m[0][i - 1]) ^ m[0][i - 1];
+        for (int i = 3; i <= 32; ++i) m[1][i] = (2 * m[1][i - 1]) ^ (4 * m[1][i - 2]) ^ m[1][i - 2];
+        for (int i = 4; i <= 32; ++i) m[2][i] = (4 * m[2][i - 2]) ^ (8 * m[2][i - 3]) ^ m[2][i - 3];
+        for (int d = 0; d < 3; ++d)
+            for (int k = 0; k < 4; ++k)
+                for (int b = 0; b < 256; ++b) {
+                    std::uint32_t r = 0;
+                    for (int bit = 0; bit < 8; ++bit)
+                        if (b & (1 << bit)) r ^= m[d][8 * k + bit + 1] << (31 - (8 * k + bit));
+                    bytes_[d][k][b] = r;
+                }
+    }
+    // Dimension `dim` (1, 2 or 3) of point i.
+    std::uint32_t operator()(int dim, std::uint32_t i) const {
+        const auto& t = bytes_[dim - 1];
+        return t[0][i & 0xffu] ^ t[1][(i >> 8) & 0xffu] ^ t[2][(i >> 16) & 0xffu] ^ t[3][i >> 24];
+    }
+
+  private:
+    std::uint32_t bytes_[3][4][256];
+};
+inline constexpr SobolTables kSobol{};
+
 inline std::uint32_t sobol_dim1(std::uint32_t i) {
-    std::uint32_t r = 0;
-    for (std::uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
-        if (i & 1u) r ^= v;
-    return r;
+    return kSobol(1, i);
 }
 
 inline double to_unit(std::uint32_t x) {
@@ -72,6 +101,18 @@ class PixelSampler {
         const std::uint32_t x = owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32));
         const std::uint32_t y = owen_scramble(sobol_dim1(index), std::uint32_t(mix64(h)));
         return {to_unit(x), to_unit(y)};
+    }
+    // Four dimensions of one Sobol point: the 2D projections (0, 1) and (2, 3) are each
+    // stratified as next_2d's are, and the four are stratified jointly as well, which padding
+    // two independent 2D draws would not be.
+    Eigen::Vector4d next_4d() {
+        const std::uint64_t h = hashes_(dimension_++);
+        const std::uint64_t h2 = mix64(h);
+        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
+        return {to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32))),
+                to_unit(owen_scramble(sobol_dim1(index), std::uint32_t(h2))),
+                to_unit(owen_scramble(kSobol(2, index), std::uint32_t(h2 >> 32))),
+                to_unit(owen_scramble(kSobol(3, index), std::uint32_t(mix64(h2))))};
     }
     double next_1d() {
         const std::uint64_t h = hashes_(dimension_++);
