@@ -79,6 +79,18 @@ TEST(PixelSampler, TheFourDimensionalDrawIsStratifiedJointly) {
         }
 }
 
+TEST(PixelSampler, TheFirstPairIsTheFourDimensionalDrawsFirstTwo) {
+    const PixelDimensionHashes hashes(hash_keys({1, 2, 3}));
+    for (std::uint32_t s = 0; s < 256; ++s) {
+        PixelSampler a(hashes, s), b(hashes, s);
+        const Eigen::Vector4d full = a.next_4d();
+        const Vec2 pair = b.next_4d_first_pair();
+        ASSERT_EQ(pair.x(), full[0]) << s;
+        ASSERT_EQ(pair.y(), full[1]) << s;
+        ASSERT_EQ(a.next_2d(), b.next_2d()) << s;  // and the same dimension consumed
+    }
+}
+
 TEST(PixelSampler, ByteTablesMatchTheDirectionNumberRecurrence) {
     // Dimension 1 by its recurrence v_{k+1} = v_k ^ (v_k >> 1) from v_1 = 2^31.
     const auto dim1 = [](std::uint32_t i) {

@@ -65,8 +65,7 @@ class PathTracer {
     int width() const { return cam_.width; }
 
     Rgb trace_background(int x, int y, PixelSampler& sampler) const {
-        const Eigen::Vector4d u0 = sampler.next_4d();
-        return background(camera_dir(x, y, Vec2(u0[0], u0[1])), x, y);
+        return background(camera_dir(x, y, sampler.next_4d_first_pair()), x, y);
     }
 
     // One sample of the radiance arriving through pixel (x, y).

@@ -114,6 +114,14 @@ class PixelSampler {
                 to_unit(owen_scramble(kSobol(2, index), std::uint32_t(h2 >> 32))),
                 to_unit(owen_scramble(kSobol(3, index), std::uint32_t(mix64(h2))))};
     }
+    // The first two coordinates of next_4d()'s point, bit for bit, for a camera ray that needs
+    // no light sample (it can only see the background).
+    Vec2 next_4d_first_pair() {
+        const std::uint64_t h = hashes_(dimension_++);
+        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
+        return {to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32))),
+                to_unit(owen_scramble(sobol_dim1(index), std::uint32_t(mix64(h))))};
+    }
     double next_1d() {
         const std::uint64_t h = hashes_(dimension_++);
         const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
