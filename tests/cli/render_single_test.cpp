@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "file_tree.h"
@@ -222,6 +223,40 @@ TEST(RenderSingle, OneViewAloneEqualsThatViewOfTheFullRun) {
 // Kills ov9d (its own PID, not a shell's) at random moments, runs the same command again until
 // it finishes, and compares with an uninterrupted run. The killed runs use one thread (a longer
 // rendering phase to land in), the uninterrupted one all cores: the bytes are the same.
+// With adaptive sampling each pixel's sample count depends on its own samples and its
+// neighbours', in passes: still the same bytes on one thread and on two, and the recipe kept in
+// run.json says so. The RGB differs from the fixed-spp run's (fewer samples where it is flat).
+TEST(RenderSingle, AdaptiveSamplingGivesTheSameBytesWhateverTheThreadCount) {
+    Workspace ws("rs_adaptive");
+    const std::string recipe =
+        ws.recipe("adaptive.json", R"({"views": 4, "camera": {"width": 64, "height": 48}, "spp": 64,
+            "rgb": "png", "seed": 5,
+            "adaptive_sampling": {"noise_threshold": 0.2, "min_spp": 4}})");
+    const std::string fixed_recipe = ws.recipe(
+        "fixed.json",
+        R"({"views": 4, "camera": {"width": 64, "height": 48}, "spp": 64, "rgb": "png", "seed": 5})");
+    const std::string one = ws.path("jobs1"), two = ws.path("jobs2"), fixed = ws.path("fixed");
+    for (const auto& [r, out, jobs] : {std::tuple{recipe, one, "1"}, std::tuple{recipe, two, "2"},
+                                       std::tuple{fixed_recipe, fixed, "2"}}) {
+        const CliResult run =
+            run_ov9d_argv(single_args(r, out, {"--jobs", jobs, "--only", "can_001"}));
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+    }
+    const Tree a = read_tree(one), b = read_tree(two), c = read_tree(fixed);
+    EXPECT_EQ(tree_differences(a, b), "");
+    const Json run = read_json(one + "/.ov9d/run.json");
+    EXPECT_NE(run.dump().find("\"adaptive_sampling\":{\"min_spp\":4,\"noise_threshold\":0.2}"),
+              std::string::npos)
+        << run.dump();
+    int differing = 0;
+    for (int im = 0; im < 4; ++im) {
+        const std::string path = "train/can_001_000/rgb/" + im_name(im) + ".png";
+        ASSERT_TRUE(a.count(path) && c.count(path)) << path;
+        differing += a.at(path) != c.at(path);
+    }
+    EXPECT_EQ(differing, 4);
+}
+
 TEST(RenderSingle, KilledAtRandomMomentsAndRunAgainGivesTheSameBytes) {
     Workspace ws("rs_kill");
     const std::string recipe = ws.recipe("kill.json", kKillRecipe);
