@@ -251,8 +251,8 @@ struct DroppedTally {
     }
 };
 
-// A pixel's running estimate: the sum of its samples so far and how many it took, with their
-// moments when sampling adaptively.
+// A pixel's running estimate: the sum of its samples so far and how many it took (their moments,
+// for adaptive sampling, are kept beside it in PixelMoments).
 struct PixelSums {
     Rgb sum = Rgb::Zero();
     int taken = 0;
