@@ -31,6 +31,7 @@
 #include "ov9d/core/error.h"
 #include "ov9d/generate/dataset_session.h"
 #include "ov9d/io/dataset_writer.h"
+#include "ov9d/io/rgb_image.h"
 #include "ov9d/render/adaptive_sampling.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"
@@ -117,7 +118,7 @@ class Ov9dFrame {
     FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0,
                        const PixelFilter& filter = PixelFilter(),
                        const AdaptiveSampling& adaptive = AdaptiveSampling(),
-                       double* mean_spp = nullptr) {
+                       double* mean_spp = nullptr, std::vector<int>* samples = nullptr) {
         std::vector<double> gt, rgb, write;
         for (int r = 0; r < runs; ++r) {
             FrameSetup setup;
@@ -133,6 +134,7 @@ class Ov9dFrame {
             s.adaptive = adaptive;
             const FrameImages images = render_frame(device_, setup, camera_, s);
             if (r == 0 && mean_spp) *mean_spp = mean_traced_spp(images.rgb_linear);
+            if (r == 0 && samples) *samples = images.rgb_linear.samples_per_pixel;
             const auto t0 = Clock::now();
             const DepthImage depth =
                 depth_mm_to_png(images.depth_mm, images.width, images.height, 0.1);
@@ -169,6 +171,32 @@ class Ov9dFrame {
     DatasetLayout layout_;
     int next_im_ = 0;
 };
+
+// The render and, to its right, its samples per pixel on a log scale: black where none were
+// taken, then dark blue (1) through red to white (max_spp).
+Rgb8Image render_beside_samples(const Srgb8Image& render, const std::vector<int>& samples,
+                                int max_spp) {
+    const int W = render.width, H = render.height;
+    Rgb8Image out;
+    out.width = 2 * W;
+    out.height = H;
+    out.channels = 3;
+    out.pixels.assign(size_t(out.width) * H * 3, 0);
+    const double top = std::log2(double(std::max(2, max_spp)));
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const size_t p = size_t(y) * W + x;
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = render.rgb[3 * p + c];
+            if (samples[p] <= 0) continue;
+            const double t = std::clamp(std::log2(double(samples[p])) / top, 0.0, 1.0);
+            const double rgb[3] = {std::clamp(2.0 * t, 0.0, 1.0),
+                                   std::clamp(2.0 * t - 1.0, 0.0, 1.0),
+                                   t < 0.5 ? 0.5 - t : 2.0 * t - 1.0};
+            for (int c = 0; c < 3; ++c)
+                out.at(W + x, y, c) = std::uint8_t(std::lround(255.0 * (0.15 + 0.85 * rgb[c])));
+        }
+    return out;
+}
 
 // The mean of two references: the common one both renderers' RMSEs are measured against, once
 // they agree within their own noise.
@@ -296,7 +324,12 @@ void adaptive_equal_quality(const Options& opt, const std::string& filter, const
         a.min_spp = opt.adaptive_min_spp;
         Srgb8Image img;
         double mean_spp = 0;
-        const FrameTimes t = ov9d->measure(opt.adaptive_max_spp, 2, &img, 0, pf, a, &mean_spp);
+        std::vector<int> samples;
+        const FrameTimes t =
+            ov9d->measure(opt.adaptive_max_spp, 2, &img, 0, pf, a, &mean_spp, &samples);
+        const std::string picture =
+            opt.out_dir + "/adaptive_" + filter + "_threshold" + fmt(thresholds[i]) + ".png";
+        write_rgb_image(picture, render_beside_samples(img, samples, opt.adaptive_max_spp));
         // The sweep's order stands in for spp: seconds_to_reach brackets by it.
         own.push_back({int(i), t.total(), rmse_levels(img, refs.ov9d)});
         common.push_back({int(i), t.total(), rmse_levels(img, refs.common)});
@@ -306,6 +339,10 @@ void adaptive_equal_quality(const Options& opt, const std::string& filter, const
     std::printf("\nAdaptive sampling, ov9d (at most %d spp, checks from %d):\n",
                 opt.adaptive_max_spp, opt.adaptive_min_spp);
     table.print();
+    std::printf(
+        "pictures (the render, and beside it the samples per pixel from 1 dark blue to %d "
+        "white on a log scale): %s/adaptive_%s_threshold*.png\n",
+        opt.adaptive_max_spp, opt.out_dir.c_str(), filter.c_str());
 
     CyclesSetup setup = fixed_setup;
     setup.adaptive_threshold = opt.cycles_threshold;
