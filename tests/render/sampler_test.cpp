@@ -79,15 +79,17 @@ TEST(PixelSampler, TheFourDimensionalDrawIsStratifiedJointly) {
         }
 }
 
-TEST(PixelSampler, TheFirstPairIsTheFourDimensionalDrawsFirstTwo) {
+// A background-only camera ray draws next_2d where a traced one draws next_4d: the same
+// position in the pixel either way, and the same dimensions consumed.
+TEST(PixelSampler, TwoDimensionalDrawIsTheFourDimensionalDrawsFirstPair) {
     const PixelDimensionHashes hashes(hash_keys({1, 2, 3}));
     for (std::uint32_t s = 0; s < 256; ++s) {
         PixelSampler a(hashes, s), b(hashes, s);
         const Eigen::Vector4d full = a.next_4d();
-        const Vec2 pair = b.next_4d_first_pair();
+        const Vec2 pair = b.next_2d();
         ASSERT_EQ(pair.x(), full[0]) << s;
         ASSERT_EQ(pair.y(), full[1]) << s;
-        ASSERT_EQ(a.next_2d(), b.next_2d()) << s;  // and the same dimension consumed
+        ASSERT_EQ(a.next_2d(), b.next_2d()) << s;
     }
 }
 

@@ -65,7 +65,9 @@ class PathTracer {
     int width() const { return cam_.width; }
 
     Rgb trace_background(int x, int y, PixelSampler& sampler) const {
-        return background(camera_dir(x, y, sampler.next_4d_first_pair()), x, y);
+        // next_2d is next_4d's first pair: the same position a traced sample would take, without
+        // the light sample it will never need.
+        return background(camera_dir(x, y, sampler.next_2d()), x, y);
     }
 
     // One sample of the radiance arriving through pixel (x, y).
@@ -157,8 +159,10 @@ class PathTracer {
     }
 
     // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
-    // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products, and always
-    // draws the same two sampler dimensions.
+    // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products. Draws one
+    // sampler dimension for the light's choice and, unless `u_position` gives the position on the
+    // light (the first vertex's, from the camera's 4D point), one 2D pair: the same whatever
+    // happens.
     Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta, PixelSampler& sampler,
                   const Vec2* u_position = nullptr) const {
         const double u_light = sampler.next_1d();

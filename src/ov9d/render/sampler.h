@@ -95,40 +95,39 @@ class PixelSampler {
     PixelSampler(const PixelDimensionHashes& hashes, std::uint32_t sample)
         : hashes_(hashes), sample_(sample) {}
 
-    Vec2 next_2d() {
-        const std::uint64_t h = hashes_(dimension_++);
-        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
-        const std::uint32_t x = owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32));
-        const std::uint32_t y = owen_scramble(sobol_dim1(index), std::uint32_t(mix64(h)));
-        return {to_unit(x), to_unit(y)};
-    }
+    // A 2D point: the first two dimensions of next_4d()'s point, bit for bit.
+    Vec2 next_2d() { return first_pair(start()); }
     // Four dimensions of one Sobol point: the 2D projections (0, 1) and (2, 3) are each
     // stratified as next_2d's are, and the four are stratified jointly as well, which padding
     // two independent 2D draws would not be.
     Eigen::Vector4d next_4d() {
-        const std::uint64_t h = hashes_(dimension_++);
-        const std::uint64_t h2 = mix64(h);
-        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
-        return {to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32))),
-                to_unit(owen_scramble(sobol_dim1(index), std::uint32_t(h2))),
-                to_unit(owen_scramble(kSobol(2, index), std::uint32_t(h2 >> 32))),
-                to_unit(owen_scramble(kSobol(3, index), std::uint32_t(mix64(h2))))};
-    }
-    // The first two coordinates of next_4d()'s point, bit for bit, for a camera ray that needs
-    // no light sample (it can only see the background).
-    Vec2 next_4d_first_pair() {
-        const std::uint64_t h = hashes_(dimension_++);
-        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
-        return {to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32))),
-                to_unit(owen_scramble(sobol_dim1(index), std::uint32_t(mix64(h))))};
+        const Draw d = start();
+        const Vec2 first = first_pair(d);
+        const std::uint64_t h2 = mix64(d.hash);
+        return {first.x(), first.y(),
+                to_unit(owen_scramble(kSobol(2, d.index), std::uint32_t(h2 >> 32))),
+                to_unit(owen_scramble(kSobol(3, d.index), std::uint32_t(mix64(h2))))};
     }
     double next_1d() {
-        const std::uint64_t h = hashes_(dimension_++);
-        const std::uint32_t index = owen_scramble(sample_, std::uint32_t(h));
-        return to_unit(owen_scramble(reverse_bits32(index), std::uint32_t(h >> 32)));
+        const Draw d = start();
+        return to_unit(owen_scramble(reverse_bits32(d.index), std::uint32_t(d.hash >> 32)));
     }
 
   private:
+    // One dimension's draw: its scrambling hash and the sample's shuffled index.
+    struct Draw {
+        std::uint64_t hash;
+        std::uint32_t index;
+    };
+    Draw start() {
+        const std::uint64_t h = hashes_(dimension_++);
+        return {h, owen_scramble(sample_, std::uint32_t(h))};
+    }
+    static Vec2 first_pair(const Draw& d) {
+        return {to_unit(owen_scramble(reverse_bits32(d.index), std::uint32_t(d.hash >> 32))),
+                to_unit(owen_scramble(sobol_dim1(d.index), std::uint32_t(mix64(d.hash))))};
+    }
+
     const PixelDimensionHashes& hashes_;
     std::uint32_t sample_;
     std::uint64_t dimension_ = 0;

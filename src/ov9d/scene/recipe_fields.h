@@ -73,8 +73,7 @@ ColorRange read_color_range(JsonReader& o, const char* key, const ColorRange& fa
 // "preset" (ycbv), or "K" with "width" and "height"; the preset at another size scales K.
 Camera read_camera(JsonReader o);
 // spp, max_depth, clamp_indirect, pixel_filter, adaptive_sampling, depth_scale, rgb and seed of
-// `o` into `image`
-// (not camera).
+// `o` into `image` (not camera).
 void read_render_settings(JsonReader& o, ImageRecipe* image);
 // radius_mm, elevation_deg and elevation_sampling of `o`; elevations within [0, 90], above 0
 // for BlenderProc's sampling.
