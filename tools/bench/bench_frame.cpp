@@ -64,11 +64,12 @@ struct Options {
     std::vector<std::string> filters{"box1", "bh1.5"};
     // Adaptive sampling on both: ov9d's noise thresholds swept (at most adaptive_max_spp per
     // pixel, checks from adaptive_min_spp), against Cycles at BlenderProc's threshold 0.01 with
-    // each of cycles_adaptive_max as its most samples (BOP's recipes cap at 50). Empty: skipped.
+    // each of cycles_adaptive_max as its most samples (BOP's recipes cap at 50).
     std::vector<double> adaptive{0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
     int adaptive_max_spp = 1024, adaptive_min_spp = 16;
     double cycles_threshold = 0.01;
     std::vector<int> cycles_adaptive_max{50, 1024};
+    bool no_adaptive = false;
     // Both renderers with a plain Lambert surface (the mesh's texture, no specular lobe): the
     // one material whose model is the same in both (Cycles' Diffuse BSDF at roughness 0), so
     // their references can agree within noise.
@@ -304,7 +305,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
                                                      {"ratio_sampling_s", fmt(by_sampling, 4)}});
         }
     eq.print();
-    if (!opt.adaptive.empty()) adaptive_equal_quality(opt, filter, pf, setup, refs, ov9d);
+    if (!opt.no_adaptive) adaptive_equal_quality(opt, filter, pf, setup, refs, ov9d);
 }
 
 // Adaptive sampling on both renderers, against the same references: ov9d's sweep of thresholds
@@ -439,8 +440,10 @@ int main(int argc, char** argv) {
     app.add_flag("--lambert", opt.lambert, "both renderers with a Lambert surface (same model)");
     app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
         ->delimiter(',');
+    app.add_flag("--no-adaptive", opt.no_adaptive, "skip the adaptive-sampling comparison");
     app.add_option("--adaptive", opt.adaptive,
-                   "ov9d's adaptive noise thresholds, comma-separated ('' skips adaptive)")
+                   "ov9d's adaptive noise thresholds in (0, 1], comma-separated")
+        ->check(CLI::Range(1e-6, 1.0))
         ->delimiter(',');
     app.add_option("--adaptive-max-spp", opt.adaptive_max_spp, "ov9d adaptive: most spp");
     app.add_option("--adaptive-min-spp", opt.adaptive_min_spp, "ov9d adaptive: first check");
