@@ -10,6 +10,7 @@
 
 #include "mesh/mesh_test_util.h"
 #include "reference_hull.h"
+#include "render/render_test_util.h"
 #include "test_meshes.h"
 
 namespace ov9d {
@@ -75,31 +76,11 @@ TEST(CollisionShape, SimplifiedHullsStayWithinAQuarterMillimetre) {
     }
 }
 
-// A UV sphere of radius r, `rings` × `segments` quads.
-Mesh uv_sphere(double r, int rings, int segments) {
-    Mesh mesh;
-    mesh.source = "sphere";
-    for (int i = 0; i <= rings; ++i)
-        for (int j = 0; j < segments; ++j) {
-            const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
-            mesh.positions.emplace_back(float(r * std::sin(theta) * std::cos(phi)),
-                                        float(r * std::sin(theta) * std::sin(phi)),
-                                        float(r * std::cos(theta)));
-        }
-    for (int i = 0; i < rings; ++i)
-        for (int j = 0; j < segments; ++j) {
-            const int a = i * segments + j, b = i * segments + (j + 1) % segments;
-            mesh.triangles.emplace_back(a, a + segments, b);
-            mesh.triangles.emplace_back(b, a + segments, b + segments);
-        }
-    return mesh;
-}
-
 TEST(CollisionShape, ALargeSmoothScanHitsTheCapWithinTheMargin) {
     // 250 mm across, every point on its hull: 0.25 mm would take more than the cap. The second
     // has more points than are taken whole (they are first binned by direction).
     for (const int rings : {100, 200}) {
-        const Mesh sphere = uv_sphere(125, rings, 2 * rings);
+        const Mesh sphere = test::uv_sphere_mesh(125, rings, 2 * rings);
         SCOPED_TRACE(sphere.positions.size());
         std::string why_not;
         const auto hull = collision_hull(sphere, 1, &why_not);

@@ -1,6 +1,8 @@
 // Small scenes built in the tests: planes, spheres, cameras.
 #pragma once
 
+#include <cmath>
+
 #include "ov9d/core/camera.h"
 #include "ov9d/mesh/mesh.h"
 
@@ -18,6 +20,33 @@ inline Mesh square_mesh(double size_mm) {
     m.triangle_materials = {0, 0};
     m.materials.resize(1);
     return m;
+}
+
+// A UV sphere of radius r centred at the origin, `rings` × `segments` quads as triangle pairs
+// (those at the poles degenerate); with `smooth`, radial vertex normals, as a scan would carry.
+inline Mesh uv_sphere_mesh(double r, int rings, int segments, bool smooth = false) {
+    Mesh mesh;
+    mesh.source = "sphere";
+    for (int i = 0; i <= rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
+            mesh.positions.emplace_back(float(r * std::sin(theta) * std::cos(phi)),
+                                        float(r * std::sin(theta) * std::sin(phi)),
+                                        float(r * std::cos(theta)));
+        }
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const int a = i * segments + j, b = i * segments + (j + 1) % segments;
+            mesh.triangles.emplace_back(a, a + segments, b);
+            mesh.triangles.emplace_back(b, a + segments, b + segments);
+        }
+    mesh.triangle_materials.assign(mesh.triangles.size(), 0);
+    mesh.materials.resize(1);
+    if (smooth)
+        for (const Eigen::Vector3i& tri : mesh.triangles)
+            for (int k = 0; k < 3; ++k)
+                mesh.corner_normals.push_back(mesh.positions[tri[k]].normalized());
+    return mesh;
 }
 
 // A small camera (fast tests) with YCB-V's focal length scaled down.

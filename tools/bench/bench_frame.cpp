@@ -9,8 +9,11 @@
 // the mean of the two, whose distance apart is printed so one can see they agree within noise.
 // For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read off ov9d's
 // sweep (log-log), and the ratio is Cycles' time over that. Both clamp indirect samples at 10
-// (Cycles' default; ov9d's recipe default follows it). Then both with adaptive sampling: ov9d
-// over a sweep of noise thresholds, Cycles at BlenderProc's 0.01, compared the same way.
+// (Cycles' default; ov9d's recipe default follows it), and Cycles gets the mesh's textures decoded
+// to linear floats (cycles_frame.py --linear-textures) so that both filter texels in linear
+// values; the references are written side by side with their difference. Then both with adaptive
+// sampling: ov9d over a sweep of noise thresholds, Cycles at BlenderProc's 0.01, compared the same
+// way.
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -234,6 +237,11 @@ References render_references(const Options& opt, const CyclesSetup& setup, const
         "references apart: RMSE %.3f levels (each reference's own noise is about its RMSE at its "
         "sample count; the common reference is their mean)\n",
         rmse_levels(refs.ov9d, refs.cycles));
+    const std::string picture = opt.out_dir + "/references_" + setup.filter + ".png";
+    write_png(picture, beside_with_difference(refs.ov9d, refs.cycles, 16.0));
+    std::printf(
+        "references side by side (ov9d | Cycles | difference ×16, red: ov9d brighter): %s\n",
+        picture.c_str());
     return refs;
 }
 
@@ -249,6 +257,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
     std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
     CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
     setup.lambert = opt.lambert;
+    setup.linear_textures = true;
     const References refs = render_references(opt, setup, pf, ov9d);
     const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles, &common = refs.common;
 

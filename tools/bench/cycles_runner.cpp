@@ -41,14 +41,16 @@ CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
     const std::string dir =
         setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" + std::to_string(seed) +
         (setup.filter.empty() ? "" : "_" + setup.filter) +
-        (adaptive.empty() ? "" : "_adaptive" + adaptive) + (setup.lambert ? "_lambert" : "");
+        (adaptive.empty() ? "" : "_adaptive" + adaptive) + (setup.lambert ? "_lambert" : "") +
+        (setup.linear_textures ? "_lineartex" : "");
     std::filesystem::create_directories(dir);
     const std::string command =
         shell_quote(setup.blender) + " -b --factory-startup --python " + shell_quote(setup.script) +
         " -- " + shell_quote(setup.mesh) + " " + shell_quote(dir) + " " + std::to_string(spp) +
         " --standard --seed " + std::to_string(seed) +
         (setup.filter.empty() ? "" : " --filter " + setup.filter) +
-        (adaptive.empty() ? "" : " --adaptive " + adaptive) + (setup.lambert ? " --lambert" : "");
+        (adaptive.empty() ? "" : " --adaptive " + adaptive) + (setup.lambert ? " --lambert" : "") +
+        (setup.linear_textures ? " --linear-textures" : "");
     std::string output;
     const auto t0 = Clock::now();
     const int status = run_command(command, &output);

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -57,6 +58,26 @@ double mean_level(const Srgb8Image& img) {
     double sum = 0.0;
     for (std::uint8_t v : img.rgb) sum += v;
     return img.rgb.empty() ? 0.0 : sum / double(img.rgb.size());
+}
+
+Srgb8Image beside_with_difference(const Srgb8Image& a, const Srgb8Image& b, double gain) {
+    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size())
+        throw Error("difference", "images differ in size");
+    const int W = a.width, H = a.height;
+    Srgb8Image out{3 * W, H, std::vector<std::uint8_t>(size_t(3 * W) * H * 3, 0)};
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const size_t p = 3 * (size_t(y) * W + x);
+            double d = 0;
+            for (int c = 0; c < 3; ++c) {
+                out.rgb[3 * (size_t(y) * 3 * W + x) + c] = a.rgb[p + c];
+                out.rgb[3 * (size_t(y) * 3 * W + W + x) + c] = b.rgb[p + c];
+                d += (double(a.rgb[p + c]) - double(b.rgb[p + c])) / 3.0;
+            }
+            const auto level = std::uint8_t(std::lround(std::min(255.0, std::abs(d) * gain)));
+            out.rgb[3 * (size_t(y) * 3 * W + 2 * W + x) + (d > 0 ? 0 : 2)] = level;
+        }
+    return out;
 }
 
 }  // namespace ov9d::bench

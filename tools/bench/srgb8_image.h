@@ -27,5 +27,8 @@ void write_png(const std::string& path, const Srgb8Image& img);
 double rmse_levels(const Srgb8Image& a, const Srgb8Image& b);
 // Mean over every pixel and channel, in 8-bit levels: a check that two frames are lit alike.
 double mean_level(const Srgb8Image& img);
+// a | b | their difference per pixel (mean over channels, ×gain): red where a is brighter, blue
+// where b is, black where they agree: where two references disagree, at a glance.
+Srgb8Image beside_with_difference(const Srgb8Image& a, const Srgb8Image& b, double gain);
 
 }  // namespace ov9d::bench

@@ -53,12 +53,15 @@ double Bsdf::lambda(const Vec3& w) const {
 }
 
 bool Bsdf::same_side(const Vec3& wi) const {
-    // Light must arrive from the viewer's side of the geometric surface (no leaks through it).
+    // Sampled directions must leave on the viewer's side of the geometric surface: below it,
+    // the next ray would start inside the object.
     return wi.dot(ng_) > 0;
 }
 
 Rgb Bsdf::eval(const Vec3& wi_world) const {
-    if (!same_side(wi_world)) return Rgb::Zero();
+    // No test against the geometric surface here: light the shading normal faces but the facet
+    // does not (a coarse mesh's terminator) reaches the point if the shadow ray, which starts on
+    // the smooth surface, finds it unoccluded; a closed surface's other side occludes real leaks.
     const Vec3 wi = to_local(wi_world);
     if (wi.z() <= 0) return Rgb::Zero();
     Rgb f = diffuse_ * float(wi.z());

@@ -35,8 +35,12 @@ class Bsdf {
     // away from the surface (towards the viewer).
     Bsdf(const BsdfParams& params, const Vec3& n, const Vec3& ng, const Vec3& wo);
 
-    // f(ωo, ωi) · |cos θi| (0 for directions below the geometric surface).
+    // f(ωo, ωi) · cos θi about the shading normal (0 below it). Directions below the geometric
+    // surface but above the shading normal are evaluated too: whether light arrives from there
+    // is the shadow ray's to say (shadow_terminator.h).
     Rgb eval(const Vec3& wi) const;
+    // The density sample() draws ωi with: 0 below the geometric surface, which it never leaves
+    // towards, so such light is found by light sampling alone.
     double pdf(const Vec3& wi) const;
     // `u_lobe` picks the lobe; `u` the direction in it. Returns false if no direction.
     bool sample(double u_lobe, const Vec2& u, BsdfSample* s) const;

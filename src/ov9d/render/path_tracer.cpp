@@ -176,16 +176,23 @@ class PathTracer {
         return beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
     }
 
-    // Whether the light sample is visible from the shading point.
+    // Whether the light sample is visible from the shading point. The shadow ray starts on the
+    // smooth surface (sp.p_shadow: no self-shadowed terminator on coarse meshes) and aims at the
+    // sampled point of the light; it stops short of the light's own surface (an emissive mesh is
+    // solid).
     bool unoccluded(const ShadingPoint& sp, const LightSample& ls) const {
         RTCRay shadow;
-        const Vec3 o = offset_origin(sp.p, sp.ng, ls.wi);
-        // Stop short of the light's own surface (an emissive mesh is solid), measured from the
-        // offset origin, which sits nearer the light than sp.p.
-        const float tfar = std::isfinite(ls.distance)
-                               ? float((sp.p + ls.distance * ls.wi - o).norm() * (1.0 - 1e-4))
-                               : std::numeric_limits<float>::infinity();
-        set_ray(shadow, o.cast<float>(), ls.wi.cast<float>(), tfar, kSolidMask);
+        const Vec3 o = offset_origin(sp.p_shadow, sp.ng, ls.wi);
+        Vec3 dir = ls.wi;
+        float tfar = std::numeric_limits<float>::infinity();
+        if (std::isfinite(ls.distance)) {
+            dir = sp.p + ls.distance * ls.wi - o;
+            const double length = dir.norm();
+            if (!(length > 0)) return true;
+            dir /= length;
+            tfar = float(length * (1.0 - 1e-4));
+        }
+        set_ray(shadow, o.cast<float>(), dir.cast<float>(), tfar, kSolidMask);
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         rtcOccluded1(scene_.scene(), &ctx, &shadow);

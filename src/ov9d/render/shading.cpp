@@ -39,6 +39,7 @@ ShadingPoint shade(const ShapeBvh& shape, const SurfaceHit& hit,
                             : default_material();
     ShadingPoint sp;
     sp.p = cam_from_model * hit.p_model;
+    sp.p_shadow = cam_from_model * hit.p_shadow_model;
     sp.ng = cam_from_model.R * hit.ng_model;
     sp.ns = cam_from_model.R * hit.ns_model;
 

@@ -8,9 +8,10 @@
 namespace ov9d {
 
 struct ShadingPoint {
-    Vec3 p;   // camera frame, mm
-    Vec3 ng;  // geometric normal, unit
-    Vec3 ns;  // shading normal, unit
+    Vec3 p;         // camera frame, mm
+    Vec3 p_shadow;  // where shadow rays start: p lifted onto the smooth surface (SurfaceHit)
+    Vec3 ng;        // geometric normal, unit
+    Vec3 ns;        // shading normal, unit
     BsdfParams bsdf;
     Rgb emission = Rgb::Zero();
 };

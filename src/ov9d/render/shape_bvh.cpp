@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "ov9d/core/error.h"
+#include "ov9d/render/shadow_terminator.h"
 
 namespace ov9d {
 namespace {
@@ -167,6 +168,7 @@ SurfaceHit ShapeBvh::sphere_hit(const Vec3& o, const Vec3& d, double t_hint) con
     hit.refined = t.has_value();
     hit.t = t ? *t : t_hint;
     hit.p_model = o + hit.t * d;
+    hit.p_shadow_model = hit.p_model;
     hit.ng_model = hit.p_model.normalized();
     hit.ns_model = hit.ng_model;
     // Spherical UVs, for completeness: u around z, v from the pole.
@@ -198,11 +200,21 @@ SurfaceHit ShapeBvh::triangle_hit(const Vec3& o, const Vec3& d, int prim, float 
     const double ng_len = ng.norm();
     hit.ng_model = ng_len > 0 ? Vec3(ng / ng_len) : Vec3::UnitZ();
     hit.ns_model = hit.ng_model;
+    hit.p_shadow_model = hit.p_model;
     const double b0 = 1.0 - at.b1 - at.b2, b1 = at.b1, b2 = at.b2;
     if (mesh_->has_normals()) {
         const Eigen::Vector3f* n = &mesh_->corner_normals[3 * size_t(prim)];
-        Vec3 ns = b0 * n[0].cast<double>() + b1 * n[1].cast<double>() + b2 * n[2].cast<double>();
-        if (ns.squaredNorm() > 1e-24 && ns.allFinite()) hit.ns_model = ns.normalized();
+        const Vec3 normals[3] = {n[0].cast<double>(), n[1].cast<double>(), n[2].cast<double>()};
+        const Vec3 ns = b0 * normals[0] + b1 * normals[1] + b2 * normals[2];
+        if (ns.squaredNorm() > 1e-24 && ns.allFinite()) {
+            hit.ns_model = ns.normalized();
+            const Vec3 corners[3] = {p0, p1, p2};
+            const double b[3] = {b0, b1, b2};
+            const Vec3 ng_front = hit.ng_model.dot(d) > 0 ? Vec3(-hit.ng_model) : hit.ng_model;
+            const Vec3 lifted =
+                shadow_origin_on_smooth_surface(hit.p_model, corners, normals, b, ng_front);
+            if (lifted.allFinite()) hit.p_shadow_model = lifted;
+        }
     }
     if (mesh_->has_uvs()) {
         const Eigen::Vector2f* uv = &mesh_->corner_uvs[3 * size_t(prim)];

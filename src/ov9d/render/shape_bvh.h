@@ -13,8 +13,10 @@ namespace ov9d {
 
 // Where a ray met a shape, in the shape's model frame.
 struct SurfaceHit {
-    double t = 0.0;                  // ray parameter (the ray's direction need not be unit length)
-    Vec3 p_model;                    // hit point
+    double t = 0.0;               // ray parameter (the ray's direction need not be unit length)
+    Vec3 p_model = Vec3::Zero();  // hit point
+    Vec3 p_shadow_model = Vec3::Zero();  // where shadow rays start (shadow_terminator.h); = p_model
+                                         // on flat-shaded triangles and spheres
     Vec3 ng_model;                   // geometric normal, unit, as wound (not flipped to the ray)
     Vec3 ns_model;                   // shading normal, unit (= ng without vertex normals)
     Eigen::Vector2f uv{0, 0};        // texture coordinates (Mesh convention), 0 without UVs
