@@ -202,15 +202,6 @@ Rgb8Image render_beside_samples(const Srgb8Image& render, const std::vector<int>
     return out;
 }
 
-// The mean of two references: the common one both renderers' RMSEs are measured against, once
-// they agree within their own noise.
-Srgb8Image mean_image(const Srgb8Image& a, const Srgb8Image& b) {
-    Srgb8Image m = a;
-    for (size_t i = 0; i < m.rgb.size(); ++i)
-        m.rgb[i] = std::uint8_t((int(a.rgb[i]) + int(b.rgb[i]) + 1) / 2);
-    return m;
-}
-
 struct Sweeps {
     std::vector<SweepPoint> ov9d_own, ov9d_common;  // RMSE against its own / the common reference
     std::vector<CyclesRun> cycles;
@@ -218,7 +209,8 @@ struct Sweeps {
 
 // Each renderer's high-sample render at one filter, and their mean.
 struct References {
-    Srgb8Image ov9d, cycles, common;
+    Srgb8Image ov9d, cycles;
+    LevelImage common;  // their mean
 };
 
 References render_references(const Options& opt, const CyclesSetup& setup, const PixelFilter& pf,
@@ -259,7 +251,8 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
     setup.lambert = opt.lambert;
     setup.linear_textures = true;
     const References refs = render_references(opt, setup, pf, ov9d);
-    const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles, &common = refs.common;
+    const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles;
+    const LevelImage& common = refs.common;
 
     Sweeps sw;
     // One point beyond each end, so Cycles' RMSEs stay inside ov9d's range.
@@ -296,7 +289,8 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
     for (size_t i = 0; i < sw.cycles.size(); ++i)
         for (const bool own : {true, false}) {
             const CyclesRun& c = sw.cycles[i];
-            const double target = rmse_levels(c.image, own ? cycles_ref : common);
+            const double target =
+                own ? rmse_levels(c.image, cycles_ref) : rmse_levels(c.image, common);
             const double t = seconds_to_reach(own ? sw.ov9d_own : sw.ov9d_common, target);
             const double by_render = c.render_s / t, by_sampling = c.sampling_s / t;
             const bool ok = std::isfinite(t);
@@ -361,7 +355,8 @@ void adaptive_equal_quality(const Options& opt, const std::string& filter, const
     for (const int max_spp : opt.cycles_adaptive_max) {
         const CyclesRun c = run_cycles(setup, max_spp, 0);
         for (const bool use_own : {true, false}) {
-            const double target = rmse_levels(c.image, use_own ? refs.cycles : refs.common);
+            const double target =
+                use_own ? rmse_levels(c.image, refs.cycles) : rmse_levels(c.image, refs.common);
             const double t = seconds_to_reach(use_own ? own : common, target);
             const bool ok = std::isfinite(t);
             eq.add({fmt(opt.cycles_threshold) + " / " + std::to_string(max_spp),

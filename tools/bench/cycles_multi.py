@@ -99,6 +99,7 @@ scene.render.threads_mode = "FIXED"
 scene.render.threads = 2
 if standard_view:
     scene.view_settings.view_transform = "Standard"
+scene.render.dither_intensity = 0.0  # as cycles_frame.py: no noise added to the 8-bit PNG
 scene.render.image_settings.file_format = "PNG"
 scene.render.filepath = outdir + "/cycles.png"
 t1 = time.time()

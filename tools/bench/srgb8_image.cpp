@@ -54,6 +54,26 @@ double rmse_levels(const Srgb8Image& a, const Srgb8Image& b) {
     return std::sqrt(sum / double(a.rgb.size()));
 }
 
+double rmse_levels(const Srgb8Image& a, const LevelImage& b) {
+    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.levels.size())
+        throw Error("rmse", "images differ in size");
+    double sum = 0.0;
+    for (size_t i = 0; i < a.rgb.size(); ++i) {
+        const double d = double(a.rgb[i]) - double(b.levels[i]);
+        sum += d * d;
+    }
+    return std::sqrt(sum / double(a.rgb.size()));
+}
+
+LevelImage mean_image(const Srgb8Image& a, const Srgb8Image& b) {
+    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size())
+        throw Error("mean", "images differ in size");
+    LevelImage m{a.width, a.height, std::vector<float>(a.rgb.size())};
+    for (size_t i = 0; i < m.levels.size(); ++i)
+        m.levels[i] = 0.5f * (float(a.rgb[i]) + float(b.rgb[i]));
+    return m;
+}
+
 double mean_level(const Srgb8Image& img) {
     double sum = 0.0;
     for (std::uint8_t v : img.rgb) sum += v;

@@ -16,6 +16,14 @@ struct Srgb8Image {
     std::vector<std::uint8_t> rgb;  // 3 channels interleaved, row 0 at the top
 };
 
+// 8-bit levels kept as floats: the mean of two images without rounding it back to 8 bits (which
+// would bias it by a quarter level towards the brighter one).
+struct LevelImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> levels;  // 3 channels interleaved, as Srgb8Image::rgb
+};
+
 Srgb8Image to_srgb8(const RgbImage& img);
 // Reads the first three channels of an 8-bit image (PNG); throws ov9d::Error naming the file.
 Srgb8Image read_srgb8(const std::string& path);
@@ -25,6 +33,9 @@ void write_png(const std::string& path, const Srgb8Image& img);
 
 // Root mean square difference over every pixel and channel, in 8-bit levels (0..255).
 double rmse_levels(const Srgb8Image& a, const Srgb8Image& b);
+double rmse_levels(const Srgb8Image& a, const LevelImage& b);
+// Their mean, per pixel and channel.
+LevelImage mean_image(const Srgb8Image& a, const Srgb8Image& b);
 // Mean over every pixel and channel, in 8-bit levels: a check that two frames are lit alike.
 double mean_level(const Srgb8Image& img);
 // a | b | their difference per pixel (mean over channels, ×gain): red where a is brighter, blue

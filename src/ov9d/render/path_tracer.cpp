@@ -181,17 +181,24 @@ class PathTracer {
     // sampled point of the light; it stops short of the light's own surface (an emissive mesh is
     // solid).
     bool unoccluded(const ShadingPoint& sp, const LightSample& ls) const {
-        RTCRay shadow;
-        const Vec3 o = offset_origin(sp.p_shadow, sp.ng, ls.wi);
-        Vec3 dir = ls.wi;
+        const bool finite = std::isfinite(ls.distance);
+        const Vec3 target = finite ? Vec3(sp.p + ls.distance * ls.wi) : Vec3::Zero();
+        Vec3 o = sp.p_shadow;
+        const Vec3 dir = finite ? Vec3((target - o).normalized()) : ls.wi;
+        // Light from below the facet (its shading normal faces the light, the facet does not):
+        // the ray from the lifted origin crosses the facet's own plane first, and starts there,
+        // so the facet does not shadow what the smooth surface faces (Cycles skips a shadow
+        // ray's own triangle likewise).
+        const double height = (o - sp.p).dot(sp.ng), towards = dir.dot(sp.ng);
+        if (height * towards < 0) o += (-height / towards) * dir;
+        o = offset_origin(o, sp.ng, dir);
         float tfar = std::numeric_limits<float>::infinity();
-        if (std::isfinite(ls.distance)) {
-            dir = sp.p + ls.distance * ls.wi - o;
-            const double length = dir.norm();
-            if (!(length > 0)) return true;
-            dir /= length;
+        if (finite) {
+            const double length = (target - o).norm();
+            if (!(length > 0) || !dir.allFinite()) return true;
             tfar = float(length * (1.0 - 1e-4));
         }
+        RTCRay shadow;
         set_ray(shadow, o.cast<float>(), dir.cast<float>(), tfar, kSolidMask);
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
