@@ -77,6 +77,9 @@ struct Options {
     // one material whose model is the same in both (Cycles' Diffuse BSDF at roughness 0), so
     // their references can agree within noise.
     bool lambert = false;
+    // Cycles with ov9d's surface model built from its nodes (cycles_frame.py --ov9d-material):
+    // the mesh's own material on both, in one model, so the references can agree.
+    bool cycles_ov9d_material = false;
 };
 
 PixelFilter pixel_filter_of(const std::string& name) {
@@ -249,6 +252,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
     std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
     CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
     setup.lambert = opt.lambert;
+    setup.ov9d_material = opt.cycles_ov9d_material;
     setup.linear_textures = true;
     const References refs = render_references(opt, setup, pf, ov9d);
     const Srgb8Image &ov9d_ref = refs.ov9d, &cycles_ref = refs.cycles;
@@ -442,6 +446,9 @@ int main(int argc, char** argv) {
     app.add_option("--blender", opt.blender, "Blender executable");
     app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
     app.add_flag("--lambert", opt.lambert, "both renderers with a Lambert surface (same model)");
+    app.add_flag("--cycles-ov9d-material", opt.cycles_ov9d_material,
+                 "Cycles renders ov9d's surface model (from nodes), the mesh's own material")
+        ->excludes("--lambert");
     app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
         ->delimiter(',');
     app.add_flag("--no-adaptive", opt.no_adaptive, "skip the adaptive-sampling comparison");

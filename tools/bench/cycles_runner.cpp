@@ -42,7 +42,7 @@ CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
         setup.out_dir + "/cycles_spp" + std::to_string(spp) + "_seed" + std::to_string(seed) +
         (setup.filter.empty() ? "" : "_" + setup.filter) +
         (adaptive.empty() ? "" : "_adaptive" + adaptive) + (setup.lambert ? "_lambert" : "") +
-        (setup.linear_textures ? "_lineartex" : "");
+        (setup.ov9d_material ? "_ov9dmaterial" : "") + (setup.linear_textures ? "_lineartex" : "");
     std::filesystem::create_directories(dir);
     const std::string command =
         shell_quote(setup.blender) + " -b --factory-startup --python " + shell_quote(setup.script) +
@@ -50,6 +50,7 @@ CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
         " --standard --seed " + std::to_string(seed) +
         (setup.filter.empty() ? "" : " --filter " + setup.filter) +
         (adaptive.empty() ? "" : " --adaptive " + adaptive) + (setup.lambert ? " --lambert" : "") +
+        (setup.ov9d_material ? " --ov9d-material" : "") +
         (setup.linear_textures ? " --linear-textures" : "");
     std::string output;
     const auto t0 = Clock::now();

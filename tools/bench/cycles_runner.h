@@ -19,6 +19,8 @@ struct CyclesSetup {
     // > 0: Cycles' adaptive sampling at this noise threshold, the run's spp its most per pixel.
     double adaptive_threshold = 0;
     bool lambert = false;  // the script's --lambert: a Diffuse BSDF instead of its Principled
+    // The script's --ov9d-material: ov9d's surface model built from Cycles nodes.
+    bool ov9d_material = false;
     // The script's --linear-textures: Cycles filters textures in linear values, as ov9d does.
     bool linear_textures = false;
 };
