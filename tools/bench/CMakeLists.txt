@@ -7,12 +7,13 @@ endif()
 # What the benchmarks share: timing and tables, the cycles_frame.py scene, the ray loops.
 add_library(ov9d_bench_common STATIC
   bench_timing.cpp cycles_frame_scene.cpp ray_ceiling.cpp flat_scene.cpp srgb8_image.cpp
-  cycles_runner.cpp cycles_scene_export.cpp blender_process.cpp equal_quality.cpp synthetic_mesh.cpp)
+  cycles_runner.cpp cycles_scene_export.cpp blender_process.cpp equal_quality.cpp synthetic_mesh.cpp
+  recipe_frame_bench.cpp)
 target_link_libraries(ov9d_bench_common PUBLIC ov9d_lib CLI11::CLI11)
 target_compile_definitions(ov9d_bench_common PUBLIC OV9D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(name bench_gt bench_rgb bench_memory bench_frame bench_nocs_fit bench_eval bench_physics
-    bench_multi_frame bench_propose)
+    bench_multi_frame bench_single_frame bench_propose)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ov9d_bench_common)
 endforeach()

@@ -18,9 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_timing.h"
-#include "cycles_runner.h"
 #include "cycles_scene_export.h"
-#include "equal_quality.h"
 #include "ov9d/generate/capture_camera.h"
 #include "ov9d/generate/object_library.h"
 #include "ov9d/generate/room.h"
@@ -30,6 +28,7 @@
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/frame_render.h"
 #include "ov9d/scene/multi_recipe.h"
+#include "recipe_frame_bench.h"
 #include "srgb8_image.h"
 
 namespace ov9d::bench {
@@ -40,13 +39,9 @@ struct Options {
     std::string objects = OV9D_SOURCE_DIR "/examples/objects";
     int scene = 0;
     int width = 320;
-    std::vector<int> spp{16, 32, 64, 128};
-    int ref_spp = 1024, cycles_ref_spp = 1024;
     int threads = 2;
-    std::string out_dir = "/tmp/ov9d_bench_multi_frame";
-    std::string blender = "blender";
-    std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_multi.py";
-    bool no_cycles = false;
+    RecipeFrameComparison cmp = {"multi_frame_equal_quality"};
+    Options() { cmp.out_dir = "/tmp/ov9d_bench_multi_frame"; }
 };
 
 // The recipe's scene `index`, settled, with the camera of its first capture, as the dataset
@@ -81,11 +76,6 @@ void build_scene(const Options& opt, BenchScene* s) {
     s->camera.height = int(std::lround(s->recipe.camera.height * scale));
 }
 
-struct Ov9dRun {
-    double rgb_s = 0;
-    Srgb8Image image;
-};
-
 Ov9dRun render_ov9d(const BenchScene& s, int spp, std::uint64_t seed) {
     RenderSettings settings;
     settings.spp = spp;
@@ -107,15 +97,16 @@ std::string export_for_blender(const Options& opt, const BenchScene& s) {
         surfaces.push_back({"object" + std::to_string(i), &o.object->model.mesh, &o.materials,
                             o.world_from_model});
     }
-    ExportedPointLight light{s.draw.point_light.position_world, s.draw.point_light.color,
-                             s.recipe.lights.point.power_w};
-    return write_cycles_scene(opt.out_dir + "/blender", surfaces, light, s.camera,
+    ExportedLights lights;
+    lights.point = ExportedPointLight{s.draw.point_light.position_world, s.draw.point_light.color,
+                                      s.recipe.lights.point.power_w};
+    return write_cycles_scene(opt.cmp.out_dir + "/blender", surfaces, lights, s.camera,
                               {s.recipe.max_depth - 2, s.recipe.clamp_indirect});
 }
 
 int run(const Options& opt) {
-    std::filesystem::remove_all(opt.out_dir);
-    std::filesystem::create_directories(opt.out_dir);
+    std::filesystem::remove_all(opt.cmp.out_dir);
+    std::filesystem::create_directories(opt.cmp.out_dir);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, opt.threads);
     const OthersLoad others;
     BenchScene s;
@@ -125,63 +116,12 @@ int run(const Options& opt) {
         "clamp indirect %g, box filter 1 px)\n",
         opt.recipe.c_str(), opt.scene, s.settling.objects.size(), s.camera.width, s.camera.height,
         opt.threads, s.recipe.max_depth, s.recipe.clamp_indirect);
-    const Ov9dRun ov9d_ref = render_ov9d(s, opt.ref_spp, 1);  // the sweep uses seed 0
-    write_png(opt.out_dir + "/ov9d_ref.png", ov9d_ref.image);
-    std::printf("ov9d reference: %d spp, rgb %.1f s, mean level %.2f\n", opt.ref_spp,
-                ov9d_ref.rgb_s, mean_level(ov9d_ref.image));
-    std::vector<SweepPoint> ov9d_sweep;
-    std::vector<int> sweep = opt.spp;
-    sweep.push_back(2 * opt.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
-    for (int spp : sweep) {
-        const Ov9dRun r = render_ov9d(s, spp, 0);
-        ov9d_sweep.push_back({spp, r.rgb_s, rmse_levels(r.image, ov9d_ref.image)});
-    }
-    const bool cycles = !opt.no_cycles && blender_available(opt.blender);
-    std::vector<CyclesRun> cycles_runs;
-    std::optional<CyclesRun> cycles_ref;
-    if (cycles) {
-        const CyclesSetup setup =
-            cycles_setup(opt.blender, opt.script, export_for_blender(opt, s), opt.out_dir);
-        cycles_ref = run_cycles(setup, opt.cycles_ref_spp, 1);
-        std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n",
-                    opt.cycles_ref_spp, cycles_ref->render_s, mean_level(cycles_ref->image));
-        for (int spp : opt.spp) cycles_runs.push_back(run_cycles(setup, spp, 0));
-    }
-    Table table({"spp", "ov9d rgb s", "ov9d RMSE", "Cycles sampling s", "Cycles RMSE"});
-    for (size_t i = 0; i < sweep.size(); ++i) {
-        std::vector<std::string> row{std::to_string(sweep[i]), fmt(ov9d_sweep[i].seconds),
-                                     fmt(ov9d_sweep[i].rmse)};
-        if (i < cycles_runs.size())
-            row.insert(row.end(), {fmt(cycles_runs[i].sampling_s),
-                                   fmt(rmse_levels(cycles_runs[i].image, cycles_ref->image))});
-        table.add(row);
-    }
-    std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");
-    table.print();
-    if (!cycles) {
-        std::printf("Cycles: skipped (%s)\n", opt.no_cycles ? "--no-cycles" : "blender not found");
-        return 0;
-    }
-    std::printf("\nEqual quality: ov9d's RGB time to reach Cycles' RMSE (log-log on its sweep):\n");
-    Table eq({"Cycles spp", "RMSE", "Cycles sampling s", "ov9d rgb s", "ratio (sampling)"});
-    for (size_t i = 0; i < cycles_runs.size(); ++i) {
-        const double target = rmse_levels(cycles_runs[i].image, cycles_ref->image);
-        const double t = seconds_to_reach(ov9d_sweep, target);
-        const double ratio = cycles_runs[i].sampling_s / t;
-        eq.add({std::to_string(opt.spp[i]), fmt(target), fmt(cycles_runs[i].sampling_s),
-                std::isfinite(t) ? fmt(t) : "–", std::isfinite(t) ? fmt(ratio) : "–"});
-        print_bench_line("multi_frame_equal_quality",
-                         {{"filter", "box1"},
-                          {"cycles_spp", std::to_string(opt.spp[i])},
-                          {"rmse", fmt(target, 4)},
-                          {"cycles_sampling_s", fmt(cycles_runs[i].sampling_s, 4)},
-                          {"ov9d_rgb_s", fmt(t, 4)},
-                          {"ratio_sampling_s", fmt(ratio, 4)}});
-    }
-    eq.print();
+    const int status = compare_with_cycles(
+        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(s, spp, seed); },
+        [&] { return export_for_blender(opt, s); });
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others.percent());
-    return 0;
+    return status;
 }
 
 }  // namespace
@@ -195,12 +135,7 @@ int main(int argc, char** argv) {
     app.add_option("--objects", opt.objects, "object set")->capture_default_str();
     app.add_option("--scene", opt.scene, "scene index")->capture_default_str();
     app.add_option("--width", opt.width, "frame width (intrinsics scaled)")->capture_default_str();
-    app.add_option("--spp", opt.spp, "sample counts of the sweep");
-    app.add_option("--ref-spp", opt.ref_spp, "ov9d reference sample count");
-    app.add_option("--cycles-ref-spp", opt.cycles_ref_spp, "Cycles reference sample count");
-    app.add_option("--out", opt.out_dir, "scratch folder (emptied first)");
-    app.add_option("--blender", opt.blender, "Blender executable");
-    app.add_flag("--no-cycles", opt.no_cycles, "ov9d only");
+    add_comparison_options(app, &opt.cmp);
     CLI11_PARSE(app, argc, argv);
     try {
         return run(opt);

@@ -1,12 +1,14 @@
-# Anchor: Blender Cycles on one multi-object frame that bench_multi_frame exported (its room,
-# ceiling panel, settled objects with the roughness and specular level the scene drew, point
-# light and camera), at a fixed sample count, CPU, 2 threads, no denoiser, no adaptive sampling,
-# a 1-pixel box filter (ov9d's), a black world (the room is closed).
+# Anchor: Blender Cycles on one recipe frame that bench_multi_frame or bench_single_frame exported
+# (its surfaces with the materials they render with, the point light and area lights, the
+# constant world and what the camera sees instead of it, the camera), at a fixed sample count,
+# CPU, 2 threads, no denoiser, no adaptive sampling, a 1-pixel box filter (ov9d's), textures
+# filtered in linear values (cycles_shared.py); with --ov9d-material,
+# ov9d's surface model instead of the Principled BSDF (cycles_frame.py says which), lights invisible to the camera.
 # Usage: blender -b --factory-startup --python cycles_multi.py -- SCENE.json OUTDIR SPP
-#        [--standard] [--seed N]
+#        [--standard] [--seed N] [--ov9d-material]
 # The argument list is cycles_frame.py's, so the same runner drives both. Prints
 # `CYCLES_BENCH setup_s=… render_s=… spp=…` and writes OUTDIR/cycles.png.
-import bpy, json, sys, time, mathutils
+import bpy, json, os, sys, time, mathutils
 
 argv = sys.argv[sys.argv.index("--") + 1:]
 scene_file, outdir, spp = argv[0], argv[1], int(argv[2])
@@ -56,14 +58,43 @@ for name, m in spec["materials"].items():
 if missing:
     raise SystemExit("cycles_multi.py: the OBJ has no material " + ", ".join(missing))
 
-pl = spec["point_light"]
-light_data = bpy.data.lights.new("point", type="POINT")
-light_data.energy = pl["power_w"]
-light_data.color = pl["color"]
-light_data.shadow_soft_size = 0  # ov9d's point light is a point
-light = bpy.data.objects.new("point", light_data)
-light.location = pl["position_m"]
-scene.collection.objects.link(light)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cycles_shared
+cycles_shared.linear_float_textures()
+if "--ov9d-material" in argv[3:]:
+    cycles_shared.ov9d_surfaces()
+
+
+def hidden_from_camera(obj):
+    obj.visible_camera = False  # ov9d's datasets show the object, not the studio
+    scene.collection.objects.link(obj)
+
+
+if "point_light" in spec:
+    pl = spec["point_light"]
+    light_data = bpy.data.lights.new("point", type="POINT")
+    light_data.energy = pl["power_w"]
+    light_data.color = pl["color"]
+    light_data.shadow_soft_size = 0  # ov9d's point light is a point
+    light = bpy.data.objects.new("point", light_data)
+    light.location = pl["position_m"]
+    hidden_from_camera(light)
+
+for i, r in enumerate(spec.get("rect_lights", [])):
+    # An area light emits along its local -z, its sides along local x and y: x = u, y = -v, so
+    # that -z = u x v, the side ov9d's rectangle emits towards. Cycles gives power P over area A
+    # the radiance P / (4 A) (cycles_frame_scene.cpp), so P = 4 A max(radiance).
+    d = bpy.data.lights.new("rect%d" % i, type="AREA")
+    d.shape = "RECTANGLE"
+    d.size, d.size_y = r["size_u_m"], r["size_v_m"]
+    peak = max(r["radiance"])
+    d.energy = 4.0 * r["size_u_m"] * r["size_v_m"] * peak
+    d.color = [c / peak for c in r["radiance"]] if peak > 0 else (1, 1, 1)
+    u, v = mathutils.Vector(r["axis_u"]), mathutils.Vector(r["axis_v"])
+    rot = mathutils.Matrix((u, -v, -u.cross(v))).transposed()
+    light = bpy.data.objects.new("rect%d" % i, d)
+    light.matrix_world = mathutils.Matrix.Translation(r["centre_m"]) @ rot.to_4x4()
+    hidden_from_camera(light)
 
 c = spec["camera"]
 W, H = c["width"], c["height"]
@@ -84,7 +115,21 @@ cam.matrix_world = mathutils.Matrix(c["world_from_cam_opencv"]) @ mathutils.Matr
 world = bpy.data.worlds.new("w")
 scene.world = world
 world.use_nodes = True
-world.node_tree.nodes["Background"].inputs[1].default_value = 0.0
+nodes, links = world.node_tree.nodes, world.node_tree.links
+lighting = nodes["Background"]
+lighting.inputs["Color"].default_value = (*spec["world"]["radiance"], 1)
+lighting.inputs["Strength"].default_value = 1.0
+if "camera" in spec["world"]:
+    # Camera rays see the recipe's background colour; every other ray the environment.
+    seen = nodes.new("ShaderNodeBackground")
+    seen.inputs["Color"].default_value = (*spec["world"]["camera"], 1)
+    seen.inputs["Strength"].default_value = 1.0
+    path = nodes.new("ShaderNodeLightPath")
+    mix = nodes.new("ShaderNodeMixShader")
+    links.new(path.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    links.new(lighting.outputs["Background"], mix.inputs[1])
+    links.new(seen.outputs["Background"], mix.inputs[2])
+    links.new(mix.outputs["Shader"], nodes["World Output"].inputs["Surface"])
 scene.render.engine = "CYCLES"
 scene.cycles.device = "CPU"
 scene.cycles.samples = spp

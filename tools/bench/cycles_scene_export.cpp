@@ -15,6 +15,26 @@ Json rgb_json(const Eigen::Vector3f& c) {
     return Json::array({c.x(), c.y(), c.z()});
 }
 
+Json vec_json(const Vec3& v) {
+    return Json::array({v.x(), v.y(), v.z()});
+}
+
+// Each rectangle as Blender places an area light: its centre, its two axes (unit) and sizes in
+// metres, and the direction it emits towards.
+Json rect_lights_json(const std::vector<ExportedRectLight>& rects) {
+    Json out = Json::array();
+    for (const ExportedRectLight& r : rects) {
+        const Vec3 centre = r.corner_world_mm + 0.5 * (r.edge_u_world_mm + r.edge_v_world_mm);
+        out.push_back({{"centre_m", vec_json(centre * 1e-3)},
+                       {"axis_u", vec_json(r.edge_u_world_mm.normalized())},
+                       {"axis_v", vec_json(r.edge_v_world_mm.normalized())},
+                       {"size_u_m", r.edge_u_world_mm.norm() * 1e-3},
+                       {"size_v_m", r.edge_v_world_mm.norm() * 1e-3},
+                       {"radiance", vec_json(r.radiance)}});
+    }
+    return out;
+}
+
 // Blender's "Specular" level (F0 = 0.08 · level) of a material as the renderer shades it: a
 // dielectric's MTL-style Ks where it has one (scene_materials() puts the drawn level there),
 // else half its glTF specular weight (weight 1 = F0 0.04 = level 0.5; 0 = Lambert only).
@@ -66,7 +86,7 @@ void write_surface(std::ofstream& obj, const ExportedSurface& s, ObjCounts* writ
 }  // namespace
 
 std::string write_cycles_scene(const std::string& dir, const std::vector<ExportedSurface>& surfaces,
-                               const ExportedPointLight& light, const Camera& camera,
+                               const ExportedLights& lights, const Camera& camera,
                                const ExportedRender& render) {
     std::filesystem::create_directories(dir);
     std::ofstream obj(dir + "/scene.obj");
@@ -107,23 +127,25 @@ std::string write_cycles_scene(const std::string& dir, const std::vector<Exporte
         rows.push_back({world_from_cam.R(r, 0), world_from_cam.R(r, 1), world_from_cam.R(r, 2),
                         world_from_cam.t(r) * 1e-3});
     rows.push_back({0.0, 0.0, 0.0, 1.0});
-    const Vec3 p = light.position_world_mm * 1e-3;
-    const Json scene = {{"obj", dir + "/scene.obj"},
-                        {"materials", materials},
-                        {"point_light",
-                         {{"position_m", {p.x(), p.y(), p.z()}},
-                          {"color", {light.color.x(), light.color.y(), light.color.z()}},
-                          {"power_w", light.power_w}}},
-                        {"camera",
-                         {{"width", camera.width},
-                          {"height", camera.height},
-                          {"fx", camera.K(0, 0)},
-                          {"fy", camera.K(1, 1)},
-                          {"cx", camera.K(0, 2)},
-                          {"cy", camera.K(1, 2)},
-                          {"world_from_cam_opencv", rows}}},
-                        {"max_bounces", render.max_bounces},
-                        {"clamp_indirect", render.clamp_indirect}};
+    Json scene = {{"obj", dir + "/scene.obj"},
+                  {"materials", materials},
+                  {"rect_lights", rect_lights_json(lights.rects)},
+                  {"world", {{"radiance", vec_json(lights.world_radiance)}}},
+                  {"camera",
+                   {{"width", camera.width},
+                    {"height", camera.height},
+                    {"fx", camera.K(0, 0)},
+                    {"fy", camera.K(1, 1)},
+                    {"cx", camera.K(0, 2)},
+                    {"cy", camera.K(1, 2)},
+                    {"world_from_cam_opencv", rows}}},
+                  {"max_bounces", render.max_bounces},
+                  {"clamp_indirect", render.clamp_indirect}};
+    if (lights.point)
+        scene["point_light"] = {{"position_m", vec_json(lights.point->position_world_mm * 1e-3)},
+                                {"color", vec_json(lights.point->color)},
+                                {"power_w", lights.point->power_w}};
+    if (lights.camera_background) scene["world"]["camera"] = vec_json(*lights.camera_background);
     const std::string path = dir + "/scene.json";
     std::ofstream(path) << scene.dump(1);
     return path;

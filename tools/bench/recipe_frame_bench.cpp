@@ -1,0 +1,89 @@
+#include "recipe_frame_bench.h"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "bench_timing.h"
+#include "cycles_runner.h"
+#include "equal_quality.h"
+
+namespace ov9d::bench {
+
+void add_comparison_options(CLI::App& app, RecipeFrameComparison* c) {
+    app.add_option("--spp", c->spp, "sample counts of the sweep");
+    app.add_option("--ref-spp", c->ref_spp, "ov9d reference sample count");
+    app.add_option("--cycles-ref-spp", c->cycles_ref_spp, "Cycles reference sample count");
+    app.add_option("--out", c->out_dir, "scratch folder (emptied first)")->capture_default_str();
+    app.add_option("--blender", c->blender, "Blender executable");
+    app.add_flag("--no-cycles", c->no_cycles, "ov9d only");
+    app.add_flag("--cycles-ov9d-material", c->cycles_ov9d_material,
+                 "Cycles renders ov9d's surface model (from nodes) instead of its Principled BSDF");
+}
+
+int compare_with_cycles(const RecipeFrameComparison& c,
+                        const std::function<Ov9dRun(int spp, std::uint64_t seed)>& render_ov9d,
+                        const std::function<std::string()>& export_scene) {
+    const Ov9dRun ov9d_ref = render_ov9d(c.ref_spp, 1);  // the sweep uses seed 0
+    write_png(c.out_dir + "/ov9d_ref.png", ov9d_ref.image);
+    std::printf("ov9d reference: %d spp, rgb %.1f s, mean level %.2f\n", c.ref_spp, ov9d_ref.rgb_s,
+                mean_level(ov9d_ref.image));
+    std::vector<SweepPoint> ov9d_sweep;
+    std::vector<int> sweep = c.spp;
+    sweep.push_back(2 * c.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
+    for (int spp : sweep) {
+        const Ov9dRun r = render_ov9d(spp, 0);
+        ov9d_sweep.push_back({spp, r.rgb_s, rmse_levels(r.image, ov9d_ref.image)});
+    }
+    const bool cycles = !c.no_cycles && blender_available(c.blender);
+    std::vector<CyclesRun> cycles_runs;
+    std::optional<CyclesRun> cycles_ref;
+    if (cycles) {
+        CyclesSetup setup = cycles_setup(c.blender, c.script, export_scene(), c.out_dir);
+        setup.ov9d_material = c.cycles_ov9d_material;
+        cycles_ref = run_cycles(setup, c.cycles_ref_spp, 1);
+        std::printf("Cycles reference: %d spp, render_s %.1f, mean level %.2f\n", c.cycles_ref_spp,
+                    cycles_ref->render_s, mean_level(cycles_ref->image));
+        const std::string picture = c.out_dir + "/references.png";
+        write_png(picture, beside_with_difference(ov9d_ref.image, cycles_ref->image, 16.0));
+        std::printf(
+            "references apart: RMSE %.3f levels; side by side (ov9d | Cycles | "
+            "difference ×16, red: ov9d brighter): %s\n",
+            rmse_levels(ov9d_ref.image, cycles_ref->image), picture.c_str());
+        for (int spp : c.spp) cycles_runs.push_back(run_cycles(setup, spp, 0));
+    }
+    Table table({"spp", "ov9d rgb s", "ov9d RMSE", "Cycles sampling s", "Cycles RMSE"});
+    for (size_t i = 0; i < sweep.size(); ++i) {
+        std::vector<std::string> row{std::to_string(sweep[i]), fmt(ov9d_sweep[i].seconds),
+                                     fmt(ov9d_sweep[i].rmse)};
+        if (i < cycles_runs.size())
+            row.insert(row.end(), {fmt(cycles_runs[i].sampling_s),
+                                   fmt(rmse_levels(cycles_runs[i].image, cycles_ref->image))});
+        table.add(row);
+    }
+    std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");
+    table.print();
+    if (!cycles) {
+        std::printf("Cycles: skipped (%s)\n", c.no_cycles ? "--no-cycles" : "blender not found");
+        return 0;
+    }
+    std::printf("\nEqual quality: ov9d's RGB time to reach Cycles' RMSE (log-log on its sweep):\n");
+    Table eq({"Cycles spp", "RMSE", "Cycles sampling s", "ov9d rgb s", "ratio (sampling)"});
+    for (size_t i = 0; i < cycles_runs.size(); ++i) {
+        const double target = rmse_levels(cycles_runs[i].image, cycles_ref->image);
+        const double t = seconds_to_reach(ov9d_sweep, target);
+        const double ratio = cycles_runs[i].sampling_s / t;
+        eq.add({std::to_string(c.spp[i]), fmt(target), fmt(cycles_runs[i].sampling_s),
+                std::isfinite(t) ? fmt(t) : "–", std::isfinite(t) ? fmt(ratio) : "–"});
+        print_bench_line(c.bench_name, {{"filter", "box1"},
+                                        {"cycles_spp", std::to_string(c.spp[i])},
+                                        {"rmse", fmt(target, 4)},
+                                        {"cycles_sampling_s", fmt(cycles_runs[i].sampling_s, 4)},
+                                        {"ov9d_rgb_s", fmt(t, 4)},
+                                        {"ratio_sampling_s", fmt(ratio, 4)}});
+    }
+    eq.print();
+    return 0;
+}
+
+}  // namespace ov9d::bench

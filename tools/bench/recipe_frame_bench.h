@@ -1,0 +1,45 @@
+// One recipe frame, ov9d's path tracer against Blender Cycles at equal RMSE (bench_multi_frame,
+// bench_single_frame): each renderer against its own high-sample reference in 8-bit sRGB, ov9d's
+// RGB time to reach the RMSE Cycles reaches at each of its sample counts, and the two references
+// side by side with their difference. The frame itself is the caller's: how ov9d renders it and
+// how it is written for cycles_multi.py.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "srgb8_image.h"
+
+namespace ov9d::bench {
+
+struct Ov9dRun {
+    double rgb_s = 0;
+    Srgb8Image image;
+};
+
+struct RecipeFrameComparison {
+    std::string bench_name;  // the BENCH lines' tag, e.g. multi_frame_equal_quality
+    std::vector<int> spp{16, 32, 64, 128};
+    int ref_spp = 1024, cycles_ref_spp = 1024;
+    std::string out_dir;
+    std::string blender = "blender";
+    std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_multi.py";
+    bool no_cycles = false;
+    bool cycles_ov9d_material = false;  // cycles_multi.py --ov9d-material
+};
+
+// The comparison's command-line options (--spp, --ref-spp, --cycles-ref-spp, --out, --blender,
+// --no-cycles, --cycles-ov9d-material), shared by the recipe-frame benches.
+void add_comparison_options(CLI::App& app, RecipeFrameComparison* c);
+
+// Prints the sweep and the equal-quality table; `render_ov9d(spp, seed)` renders the frame,
+// `export_scene()` writes it for Blender and returns the scene file. Returns the exit status.
+int compare_with_cycles(const RecipeFrameComparison& c,
+                        const std::function<Ov9dRun(int spp, std::uint64_t seed)>& render_ov9d,
+                        const std::function<std::string()>& export_scene);
+
+}  // namespace ov9d::bench
