@@ -40,8 +40,11 @@ struct Options {
     int scene = 0;
     int width = 320;
     int threads = 2;
-    RecipeFrameComparison cmp = {"multi_frame_equal_quality"};
-    Options() { cmp.out_dir = "/tmp/ov9d_bench_multi_frame"; }
+    RecipeFrameComparison cmp;
+    Options() {
+        cmp.bench_name = "multi_frame_equal_quality";
+        cmp.out_dir = "/tmp/ov9d_bench_multi_frame";
+    }
 };
 
 // The recipe's scene `index`, settled, with the camera of its first capture, as the dataset

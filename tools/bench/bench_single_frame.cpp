@@ -35,8 +35,11 @@ struct Options {
     int view = 0;
     int width = 320;
     int threads = 2;
-    RecipeFrameComparison cmp = {"single_frame_equal_quality"};
-    Options() { cmp.out_dir = "/tmp/ov9d_bench_single_frame"; }
+    RecipeFrameComparison cmp;
+    Options() {
+        cmp.bench_name = "single_frame_equal_quality";
+        cmp.out_dir = "/tmp/ov9d_bench_single_frame";
+    }
 };
 
 // The recipe's view of one object, as the dataset renders it; world = the model frame (mm).
