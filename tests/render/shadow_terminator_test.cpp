@@ -61,6 +61,23 @@ TEST(ShadowTerminator, FromInsideTheSphereTheSurfaceIsConcaveAndThePointStays) {
     EXPECT_EQ(shadow_origin_on_smooth_surface(p, corners, normals, kCentroid, -ng), p);
 }
 
+TEST(ShadowTerminator, AShadowRayBackThroughItsFacetStartsWhereItCrossesIt) {
+    // The facet is z = 0 around p; the origin lifted 1 mm. Light 0.1 rad below the facet's plane
+    // (which the shading normal faces): the ray starts on the plane, 1/tan(0.1) mm on.
+    const Vec3 p(3, 4, 0), lifted(3, 4, 1), ng = Vec3::UnitZ();
+    const Vec3 below = Vec3(std::cos(0.1), 0, -std::sin(0.1));
+    const Vec3 start = shadow_ray_start(p, lifted, ng, below);
+    EXPECT_NEAR(start.z(), 0.0, 1e-12);
+    EXPECT_NEAR((start - lifted).norm(), 1.0 / std::sin(0.1), 1e-9);
+    EXPECT_NEAR((start - lifted).normalized().dot(below), 1.0, 1e-12);
+    // Light above the facet, or an origin not lifted: where it was.
+    EXPECT_EQ(shadow_ray_start(p, lifted, ng, Vec3(0.6, 0, 0.8)), lifted);
+    EXPECT_EQ(shadow_ray_start(p, p, ng, below), p);
+    // Seen from the other side (ng flipped, lifted the other way) the same holds.
+    const Vec3 lifted_below(3, 4, -1), above = Vec3(std::cos(0.1), 0, std::sin(0.1));
+    EXPECT_NEAR(shadow_ray_start(p, lifted_below, -ng, above).z(), 0.0, 1e-12);
+}
+
 // A coarse white Lambert sphere (45° facets, radial vertex normals) lit from the camera's +x by
 // a distant point light, direct light only. Returns, over the pixels whose true-sphere normal
 // n has n·L in [0.05, 0.3] (the band the facets' own normals turn away from the light), the

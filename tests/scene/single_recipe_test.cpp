@@ -300,8 +300,8 @@ TEST(SingleRecipe, PixelFilterDefaultsToTheBoxAndIsWrittenOnlyWhenOther) {
     EXPECT_FALSE(to_json(parse(R"({"pixel_filter": {"type": "box"}})")).contains("pixel_filter"));
     const SingleRecipe bh = parse(R"({"pixel_filter": {"type": "blackman_harris"}})");
     EXPECT_EQ(bh.pixel_filter, "blackman_harris");
-    EXPECT_EQ(bh.pixel_filter_width, 1.5);  // Cycles' default
-    EXPECT_EQ(to_json(bh)["pixel_filter"], Json({{"type", "blackman_harris"}, {"width", 1.5}}));
+    EXPECT_EQ(bh.pixel_filter_width, 3.0);  // Cycles' default (its filter_width 1.5, doubled)
+    EXPECT_EQ(to_json(bh)["pixel_filter"], Json({{"type", "blackman_harris"}, {"width", 3.0}}));
 }
 
 // Off by default and then not written, as the pixel filter; on, it is written with min_spp.

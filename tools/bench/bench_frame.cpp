@@ -4,7 +4,8 @@
 // cycles_frame.py frame (fuze.obj, 640×480, one area light, grey world, 2 threads each).
 //
 // Both renderers run with the same pixel filter, once per filter of --filters: a 1-pixel box
-// (box1) and Blackman–Harris of 1.5 px (bh1.5, Cycles' default). Quality is RMSE in 8-bit sRGB
+// (box1) and Cycles' default Blackman–Harris, filter_width 1.5 (bh1.5; a 3-pixel window: Cycles
+// doubles that width, ov9d's width is the window's). Quality is RMSE in 8-bit sRGB
 // levels against each renderer's own high-sample reference, and against a common reference:
 // the mean of the two, whose distance apart is printed so one can see they agree within noise.
 // For each Cycles sample count, ov9d's full-frame time to reach Cycles' RMSE is read off ov9d's
@@ -63,7 +64,7 @@ struct Options {
     std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_frame.py";
     bool no_cycles = false;
     // Matched pixel filters, each run on both renderers: box1 (1-pixel box) and bh1.5
-    // (Blackman–Harris of 1.5 px).
+    // (Cycles' Blackman–Harris at filter_width 1.5: a 3-pixel window).
     std::vector<std::string> filters{"box1", "bh1.5"};
     // Adaptive sampling on both: ov9d's noise thresholds swept (at most adaptive_max_spp per
     // pixel, checks from adaptive_min_spp), against Cycles at BlenderProc's threshold 0.01 with
@@ -81,12 +82,6 @@ struct Options {
     // the mesh's own material on both, in one model, so the references can agree.
     bool cycles_ov9d_material = false;
 };
-
-PixelFilter pixel_filter_of(const std::string& name) {
-    if (name == "box1") return PixelFilter();
-    if (name == "bh1.5") return PixelFilter(PixelFilter::Kind::BlackmanHarris, 1.5);
-    throw Error("--filters", "each must be box1 or bh1.5, not " + name);
-}
 
 // Samples per pixel over the pixels that took any (the object's neighbourhood: the rest of the
 // frame is the constant world, known without sampling).
@@ -248,7 +243,7 @@ void adaptive_equal_quality(const Options& opt, const std::string& filter, const
 // equal-quality table against each renderer's own reference and against the common one; then
 // the same with adaptive sampling on both.
 void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* ov9d) {
-    const PixelFilter pf = pixel_filter_of(filter);
+    const PixelFilter pf = cycles_matched_filter(filter, "--filters");
     std::printf("\n## Pixel filter %s (both renderers)\n", filter.c_str());
     CyclesSetup setup = cycles_setup(opt.blender, opt.script, opt.mesh, opt.out_dir, filter);
     setup.lambert = opt.lambert;

@@ -60,7 +60,8 @@ struct Options {
     bool no_cycles = false;
     std::vector<std::string> backgrounds{"environment"};
     // Matched on both renderers: Cycles clamps indirect light at 10 by default and filters
-    // pixels with Blackman–Harris 1.5 px; --filter box1 sets both to a 1-pixel box.
+    // pixels with Blackman–Harris at filter_width 1.5 (a 3-pixel window); --filter box1 sets both
+    // to a 1-pixel box.
     double clamp_indirect = 10;
     std::string filter = "box1";
 };
@@ -79,10 +80,7 @@ class Ov9dFrame {
         setup_seconds_ = seconds_since(t0);
         settings_.max_depth = opt.max_depth;
         settings_.clamp_indirect = float(opt.clamp_indirect);
-        if (opt.filter == "bh1.5")
-            settings_.filter = PixelFilter(PixelFilter::Kind::BlackmanHarris, 1.5);
-        else if (opt.filter != "box1")
-            throw Error("--filter", "must be box1 or bh1.5, not " + opt.filter);
+        settings_.filter = cycles_matched_filter(opt.filter, "--filter");
     }
 
     // `background`: "environment" or "constant" (the world's colour).

@@ -35,6 +35,12 @@ CyclesSetup cycles_setup(const std::string& blender, const std::string& script,
     return s;
 }
 
+PixelFilter cycles_matched_filter(const std::string& name, const std::string& flag) {
+    if (name == "box1") return PixelFilter();
+    if (name == "bh1.5") return PixelFilter(PixelFilter::Kind::BlackmanHarris, 3.0);
+    throw Error(flag, "must be box1 or bh1.5, not " + name);
+}
+
 CyclesRun run_cycles(const CyclesSetup& setup, int spp, int seed) {
     const std::string adaptive =
         setup.adaptive_threshold > 0 ? fmt(setup.adaptive_threshold, 3) : std::string();

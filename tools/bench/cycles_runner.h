@@ -4,6 +4,7 @@
 #include <string>
 
 #include "blender_process.h"
+#include "ov9d/render/pixel_filter.h"
 #include "srgb8_image.h"
 
 namespace ov9d::bench {
@@ -33,6 +34,11 @@ struct CyclesRun {
     Srgb8Image image;
     std::string png;
 };
+
+// ov9d's pixel filter matching cycles_frame.py's --filter NAME: box1, a 1-pixel box; bh1.5,
+// Cycles' default Blackman–Harris at filter_width 1.5, which Cycles doubles for this filter (a
+// 3-pixel window: ov9d's width 3). Throws ov9d::Error naming `flag` for any other name.
+PixelFilter cycles_matched_filter(const std::string& name, const std::string& flag);
 
 CyclesSetup cycles_setup(const std::string& blender, const std::string& script,
                          const std::string& mesh, const std::string& out_dir,

@@ -17,6 +17,7 @@
 #include "ov9d/render/gt_passes.h"
 #include "ov9d/render/sampler.h"
 #include "ov9d/render/shading.h"
+#include "ov9d/render/shadow_terminator.h"
 
 namespace ov9d {
 namespace {
@@ -177,21 +178,14 @@ class PathTracer {
     }
 
     // Whether the light sample is visible from the shading point. The shadow ray starts on the
-    // smooth surface (sp.p_shadow: no self-shadowed terminator on coarse meshes) and aims at the
-    // sampled point of the light; it stops short of the light's own surface (an emissive mesh is
-    // solid).
+    // smooth surface (sp.p_shadow, shadow_ray_start: no self-shadowed terminator on coarse
+    // meshes) and aims at the sampled point of the light; it stops short of the light's own
+    // surface (an emissive mesh is solid).
     bool unoccluded(const ShadingPoint& sp, const LightSample& ls) const {
         const bool finite = std::isfinite(ls.distance);
         const Vec3 target = finite ? Vec3(sp.p + ls.distance * ls.wi) : Vec3::Zero();
-        Vec3 o = sp.p_shadow;
-        const Vec3 dir = finite ? Vec3((target - o).normalized()) : ls.wi;
-        // Light from below the facet (its shading normal faces the light, the facet does not):
-        // the ray from the lifted origin crosses the facet's own plane first, and starts there,
-        // so the facet does not shadow what the smooth surface faces (Cycles skips a shadow
-        // ray's own triangle likewise).
-        const double height = (o - sp.p).dot(sp.ng), towards = dir.dot(sp.ng);
-        if (height * towards < 0) o += (-height / towards) * dir;
-        o = offset_origin(o, sp.ng, dir);
+        const Vec3 dir = finite ? Vec3((target - sp.p_shadow).normalized()) : ls.wi;
+        const Vec3 o = offset_origin(shadow_ray_start(sp.p, sp.p_shadow, sp.ng, dir), sp.ng, dir);
         float tfar = std::numeric_limits<float>::infinity();
         if (finite) {
             const double length = (target - o).norm();

@@ -4,8 +4,9 @@
 // pixels, hence the same bytes on any number of threads). Both filters are separable products of
 // one 1D density per axis, as Cycles' are.
 //   - Box of width 1 (ov9d's default): uniform over the pixel's own square.
-//   - Blackman–Harris of width w (Cycles' default, w = 1.5): the 4-term Blackman–Harris window
-//     over [−w/2, w/2] about the pixel's centre, so samples reach into the neighbours.
+//   - Blackman–Harris of width w: the 4-term Blackman–Harris window over [−w/2, w/2] about the
+//     pixel's centre, so samples reach into the neighbours. Cycles doubles the width it is given
+//     for this filter, so its default (filter_width 1.5) is w = 3 here.
 #pragma once
 
 #include <string>

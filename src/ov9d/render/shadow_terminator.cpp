@@ -23,4 +23,9 @@ Vec3 shadow_origin_on_smooth_surface(const Vec3& p, const Vec3 corners[3],
     return p + 0.5 * lift;
 }
 
+Vec3 shadow_ray_start(const Vec3& p, const Vec3& p_lifted, const Vec3& ng, const Vec3& dir) {
+    const double height = (p_lifted - p).dot(ng), towards = dir.dot(ng);
+    return height * towards < 0 ? Vec3(p_lifted - (height / towards) * dir) : p_lifted;
+}
+
 }  // namespace ov9d

@@ -19,4 +19,11 @@ Vec3 shadow_origin_on_smooth_surface(const Vec3& p, const Vec3 corners[3],
                                      const Vec3 corner_normals[3], const double b[3],
                                      const Vec3& ng_front);
 
+// Where a shadow ray along unit `dir` starts, from the lifted origin `p_lifted` of the point `p` on
+// a facet of geometric normal `ng`: at p_lifted, unless the ray heads back through the facet's
+// plane (light below the facet that the shading normal faces): then where it crosses that plane,
+// so the facet does not shadow what its smooth surface faces (Cycles skips a shadow ray's own
+// triangle likewise).
+Vec3 shadow_ray_start(const Vec3& p, const Vec3& p_lifted, const Vec3& ng, const Vec3& dir);
+
 }  // namespace ov9d

@@ -127,7 +127,8 @@ void read_render_settings(JsonReader& o, ImageRecipe* r) {
             if (r->pixel_filter_width != 1.0)
                 f.fail("width", "of the box filter must be 1 (the pixel's own square)");
         } else if (r->pixel_filter == "blackman_harris") {
-            r->pixel_filter_width = f.number("width", 1.5);
+            // Cycles' default: its filter_width 1.5, which it doubles for Blackman–Harris.
+            r->pixel_filter_width = f.number("width", 3.0);
             if (!(r->pixel_filter_width > 0 && r->pixel_filter_width <= 3))
                 f.fail("width", "must be in (0, 3] pixels");
         } else {
