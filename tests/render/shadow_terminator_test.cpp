@@ -36,15 +36,30 @@ TEST(ShadowTerminator, AFlatTriangleKeepsThePoint) {
     EXPECT_EQ(shadow_origin_on_smooth_surface(p, corners, normals, b, -Vec3::UnitZ()), p);
 }
 
+// A facet spanning 30° of a sphere of radius r, its radial vertex normals, its centroid and its
+// outward geometric normal.
+struct SphereFacet {
+    Vec3 corners[3], normals[3], centroid, ng;
+};
+
+SphereFacet sphere_facet(double r) {
+    const double a = M_PI / 6;
+    SphereFacet f{
+        {on_sphere(r, 1.2, 0), on_sphere(r, 1.2, a), on_sphere(r, 1.2 + a, 0)}, {}, {}, {}};
+    for (int i = 0; i < 3; ++i) f.normals[i] = f.corners[i] / r;
+    f.centroid = (f.corners[0] + f.corners[1] + f.corners[2]) / 3.0;
+    f.ng = (f.corners[2] - f.corners[0]).cross(f.corners[1] - f.corners[0]).normalized();
+    return f;
+}
+
 TEST(ShadowTerminator, ACoarseSpheresFacetIsLiftedOntoTheSphere) {
-    // A facet spanning 30° of a 100 mm sphere: its centroid lies 3 mm inside.
-    const double r = 100, a = M_PI / 6;
-    const Vec3 corners[3] = {on_sphere(r, 1.2, 0), on_sphere(r, 1.2, a), on_sphere(r, 1.2 + a, 0)};
-    const Vec3 normals[3] = {corners[0] / r, corners[1] / r, corners[2] / r};
-    const Vec3 p = (corners[0] + corners[1] + corners[2]) / 3.0;
-    const Vec3 ng = (corners[2] - corners[0]).cross(corners[1] - corners[0]).normalized();
+    // Its centroid lies 3 mm inside a 100 mm sphere.
+    const double r = 100;
+    const SphereFacet f = sphere_facet(r);
+    const Vec3& p = f.centroid;
+    const Vec3& ng = f.ng;
     ASSERT_GT(ng.dot(p), 0.0);  // outwards
-    const Vec3 lifted = shadow_origin_on_smooth_surface(p, corners, normals, kCentroid, ng);
+    const Vec3 lifted = shadow_origin_on_smooth_surface(p, f.corners, f.normals, kCentroid, ng);
     const double inside_before = r - p.norm(), inside_after = r - lifted.norm();
     EXPECT_GT(inside_before, 2.0);
     EXPECT_LT(std::abs(inside_after), 0.3 * inside_before) << inside_before;
@@ -53,12 +68,9 @@ TEST(ShadowTerminator, ACoarseSpheresFacetIsLiftedOntoTheSphere) {
 }
 
 TEST(ShadowTerminator, FromInsideTheSphereTheSurfaceIsConcaveAndThePointStays) {
-    const double r = 100, a = M_PI / 6;
-    const Vec3 corners[3] = {on_sphere(r, 1.2, 0), on_sphere(r, 1.2, a), on_sphere(r, 1.2 + a, 0)};
-    const Vec3 normals[3] = {corners[0] / r, corners[1] / r, corners[2] / r};
-    const Vec3 p = (corners[0] + corners[1] + corners[2]) / 3.0;
-    const Vec3 ng = (corners[2] - corners[0]).cross(corners[1] - corners[0]).normalized();
-    EXPECT_EQ(shadow_origin_on_smooth_surface(p, corners, normals, kCentroid, -ng), p);
+    const SphereFacet f = sphere_facet(100);
+    EXPECT_EQ(shadow_origin_on_smooth_surface(f.centroid, f.corners, f.normals, kCentroid, -f.ng),
+              f.centroid);
 }
 
 TEST(ShadowTerminator, AShadowRayBackThroughItsFacetStartsWhereItCrossesIt) {

@@ -62,7 +62,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cycles_shared
 cycles_shared.linear_float_textures()
 if "--ov9d-material" in argv[3:]:
-    cycles_shared.ov9d_surfaces()
+    cycles_shared.replace_principled(cycles_shared.ov9d_surface)
 
 
 def hidden_from_camera(obj):

@@ -1,5 +1,5 @@
-# Shared by cycles_frame.py and cycles_multi.py: textures filtered in linear values, and ov9d's
-# surface model built from Cycles nodes.
+# Shared by cycles_frame.py and cycles_multi.py: textures filtered in linear values, and the
+# surface models both renderers can share built from Cycles nodes (Lambert, ov9d's).
 import sys
 
 import bpy
@@ -52,19 +52,28 @@ def ov9d_surface(nt, p):
     return d, mix
 
 
-def ov9d_surfaces():
-    # Every Principled BSDF but emitters' replaced by ov9d_surface, fed the same base colour.
+def replace_principled(make_surface):
+    # Every Principled BSDF but emitters' replaced by make_surface(node_tree, principled), which
+    # returns the node to feed the same base colour and the node whose output takes the BSDF's
+    # place.
     for mat in [m for m in bpy.data.materials if m.use_nodes]:
         nt = mat.node_tree
         for p in [n for n in nt.nodes if n.type == "BSDF_PRINCIPLED"]:
             if any(p.inputs["Emission"].default_value[:3]):
                 continue  # an emitter (the multi-object room's ceiling panel) keeps its own
-            d, mix = ov9d_surface(nt, p)
+            coloured, out = make_surface(nt, p)
             base = p.inputs["Base Color"]
             if base.is_linked:
-                nt.links.new(base.links[0].from_socket, d.inputs["Color"])
+                nt.links.new(base.links[0].from_socket, coloured.inputs["Color"])
             else:
-                d.inputs["Color"].default_value = base.default_value
+                coloured.inputs["Color"].default_value = base.default_value
             for link in list(p.outputs["BSDF"].links):
-                nt.links.new(mix.outputs["Shader"], link.to_socket)
+                nt.links.new(out.outputs[0], link.to_socket)
             nt.nodes.remove(p)
+
+
+def lambert_surface(nt, p):
+    # Cycles' Diffuse BSDF at roughness 0 is Lambert.
+    d = nt.nodes.new("ShaderNodeBsdfDiffuse")
+    d.inputs["Roughness"].default_value = 0.0
+    return d, d

@@ -43,26 +43,30 @@ void write_png(const std::string& path, const Srgb8Image& img) {
     out->close();
 }
 
-double rmse_levels(const Srgb8Image& a, const Srgb8Image& b) {
-    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size())
+namespace {
+
+// Over every pixel and channel of two images of one size, given as their values.
+template <typename A, typename B>
+double rmse_of(int width_a, int height_a, const std::vector<A>& a, int width_b, int height_b,
+               const std::vector<B>& b) {
+    if (width_a != width_b || height_a != height_b || a.size() != b.size())
         throw Error("rmse", "images differ in size");
     double sum = 0.0;
-    for (size_t i = 0; i < a.rgb.size(); ++i) {
-        const double d = double(a.rgb[i]) - double(b.rgb[i]);
+    for (size_t i = 0; i < a.size(); ++i) {
+        const double d = double(a[i]) - double(b[i]);
         sum += d * d;
     }
-    return std::sqrt(sum / double(a.rgb.size()));
+    return std::sqrt(sum / double(a.size()));
+}
+
+}  // namespace
+
+double rmse_levels(const Srgb8Image& a, const Srgb8Image& b) {
+    return rmse_of(a.width, a.height, a.rgb, b.width, b.height, b.rgb);
 }
 
 double rmse_levels(const Srgb8Image& a, const LevelImage& b) {
-    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.levels.size())
-        throw Error("rmse", "images differ in size");
-    double sum = 0.0;
-    for (size_t i = 0; i < a.rgb.size(); ++i) {
-        const double d = double(a.rgb[i]) - double(b.levels[i]);
-        sum += d * d;
-    }
-    return std::sqrt(sum / double(a.rgb.size()));
+    return rmse_of(a.width, a.height, a.rgb, b.width, b.height, b.levels);
 }
 
 LevelImage mean_image(const Srgb8Image& a, const Srgb8Image& b) {
