@@ -71,12 +71,9 @@ void build_scene(const Options& opt, BenchScene* s) {
     s->ceiling = ceiling_light_mesh(s->recipe.lights.ceiling, s->draw.ceiling.radiance());
     s->settled.emplace(s->device, s->recipe, s->draw, s->settling.objects,
                        room_texture(s->draw.room_texture, {}));
-    s->camera =
-        accepted_capture_camera(s->device, s->recipe, *s->settled, s->recipe.seed, opt.scene, 0);
-    const double scale = double(opt.width) / s->recipe.camera.width;
-    s->camera.K.topRows(2) *= scale;
-    s->camera.width = opt.width;
-    s->camera.height = int(std::lround(s->recipe.camera.height * scale));
+    s->camera = scaled_to_width(
+        accepted_capture_camera(s->device, s->recipe, *s->settled, s->recipe.seed, opt.scene, 0),
+        opt.width);
 }
 
 Ov9dRun render_ov9d(const BenchScene& s, int spp, std::uint64_t seed) {

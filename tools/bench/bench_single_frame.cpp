@@ -70,11 +70,7 @@ void build_frame(const Options& opt, BenchFrame* f) {
                      opt.view, RecipeAssets{});
     if (!f->frame->setup().point_lights.empty())
         throw Error(opt.recipe, "bench_single_frame exports area lights only, not point lights");
-    f->camera = f->frame->camera();
-    const double scale = double(opt.width) / f->camera.width;
-    f->camera.K.topRows(2) *= scale;
-    f->camera.height = int(std::lround(f->camera.height * scale));
-    f->camera.width = opt.width;
+    f->camera = scaled_to_width(f->frame->camera(), opt.width);
 }
 
 Ov9dRun render_ov9d(const BenchFrame& f, int spp, std::uint64_t seed) {

@@ -10,6 +10,15 @@
 
 namespace ov9d::bench {
 
+Camera scaled_to_width(const Camera& camera, int width) {
+    const double scale = double(width) / camera.width;
+    Camera scaled = camera;
+    scaled.K.topRows(2) *= scale;
+    scaled.width = width;
+    scaled.height = int(std::lround(camera.height * scale));
+    return scaled;
+}
+
 void add_comparison_options(CLI::App& app, RecipeFrameComparison* c) {
     app.add_option("--spp", c->spp, "sample counts of the sweep");
     app.add_option("--ref-spp", c->ref_spp, "ov9d reference sample count");

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ov9d/core/camera.h"
 #include "srgb8_image.h"
 
 namespace ov9d::bench {
@@ -31,6 +32,9 @@ struct RecipeFrameComparison {
     bool no_cycles = false;
     bool cycles_ov9d_material = false;  // cycles_multi.py --ov9d-material
 };
+
+// `camera` at `width` pixels across, its intrinsics scaled with it (a short run of a recipe frame).
+Camera scaled_to_width(const Camera& camera, int width);
 
 // The comparison's command-line options (--spp, --ref-spp, --cycles-ref-spp, --out, --blender,
 // --no-cycles, --cycles-ov9d-material), shared by the recipe-frame benches.
