@@ -102,6 +102,64 @@ TEST(Lights, PointLightIsIntensityCosOverDistanceSquared) {
     }
 }
 
+TEST(Lights, LightsAtVeryDifferentDistancesAddUp) {
+    // The choice weighs each light by what it sends to the shading point: a near rectangle, a
+    // far one thirty times dimmer there, and a point light. Whatever it picks, the three
+    // closed forms add up.
+    RectLight near_light;
+    near_light.corner = Vec3(100, -300, 700);
+    near_light.edge_u = Vec3(400, 0, 0);
+    near_light.edge_v = Vec3(0, 600, 0);
+    near_light.radiance = Rgb(2, 2, 2);
+    RectLight far_light = near_light;  // 3000 mm above the floor, beside the camera
+    far_light.corner = Vec3(-1500, -300, -2000);
+    far_light.radiance = Rgb(2, 2, 2);
+    const Vec3 pos(-300, 200, 800);
+    const Rgb intensity(3e4f, 3e4f, 3e4f);
+    FloorShot shot = shoot_floor({near_light, far_light}, {{pos, intensity}}, 512);
+    const double E_near =
+        2 * corner_irradiance(2, 500, 300, 300) - 2 * corner_irradiance(2, 100, 300, 300);
+    // The far light: [−1500, −1100] × [−300, 300] at height 3000 from the point (0, 0).
+    const double E_far =
+        2 * corner_irradiance(2, 1500, 300, 3000) - 2 * corner_irradiance(2, 1100, 300, 3000);
+    const Vec3 d = pos - shot.p_cam;
+    const double E_point = intensity[0] * d.normalized().dot(Vec3(0, 0, -1)) / d.squaredNorm();
+    ASSERT_LT(E_far, 0.05 * E_near);  // the case the choice must not starve
+    const double expected = (E_near + E_far + E_point) / M_PI;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
+}
+
+TEST(Lights, TheChoiceFollowsWhatEachLightSendsToThePointAndStarvesNone) {
+    EmbreeDevice device;
+    ShapeBvh sphere(device, 10.0, Material{});
+    RectLight near_light;  // 200 × 200 mm, 300 mm above the origin, facing it
+    near_light.corner = Vec3(-100, -100, 300);
+    near_light.edge_u = Vec3(0, 200, 0);
+    near_light.edge_v = Vec3(200, 0, 0);
+    near_light.radiance = Rgb(1, 1, 1);
+    RectLight far_light = near_light;  // the same, 3000 mm away: a hundredth of the solid angle
+    far_light.corner = Vec3(-100, -100, 3000);
+    RectLight behind = near_light;  // faces away from the origin: sends it nothing
+    behind.corner = Vec3(-100, -100, -300);
+    FrameScene scene(device, {{&sphere, {Mat3::Identity(), Vec3(0, 5000, 0)}, false}},
+                     {near_light, far_light, behind});
+    const Environment black;
+    const LightSet lights(scene, {}, black);
+    int picks_near = 0, picks_far = 0, picks_behind = 0;
+    const int n = 10000;
+    for (int i = 0; i < n; ++i) {
+        LightSample s;
+        ASSERT_TRUE(lights.sample(Vec3::Zero(), (i + 0.5) / n, Vec2(0.5, 0.5), &s));
+        picks_near += s.distance < 1000 && s.wi.z() > 0;
+        picks_far += s.distance > 1000;
+        picks_behind += s.wi.z() < 0;
+    }
+    // 90% by the estimate (100 : 1), 10% shared evenly by the two that reach the point.
+    EXPECT_NEAR(picks_near / double(n), 0.9 * 100 / 101 + 0.05, 0.002);
+    EXPECT_NEAR(picks_far / double(n), 0.9 * 1 / 101 + 0.05, 0.002);
+    EXPECT_EQ(picks_behind, 0);
+}
+
 TEST(Lights, ZeroPowerLightsGiveBlackNotNan) {
     RectLight dark;
     dark.corner = Vec3(100, -300, 700);

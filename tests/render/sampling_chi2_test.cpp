@@ -17,7 +17,7 @@ namespace ov9d {
 namespace {
 
 constexpr double kSignificance = 0.01;  // for the whole family of tests below
-constexpr int kTests = 5 + 3;           // BSDF cases + environment cases
+constexpr int kTests = 6 + 3;           // BSDF cases + environment cases
 constexpr int kSamples = 1000000;
 
 // Uniform [0, 1) doubles from a fixed-seed generator the standard specifies bit for bit.
@@ -108,7 +108,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BsdfCase{"rough dielectric", params(0, 0.5f), 60},
                       BsdfCase{"glossy metal", params(1, 0.4f), 20},
                       BsdfCase{"rough metal at grazing view", params(1, 1), 80},
-                      BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20}),
+                      BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20},
+                      // n·ωo < 0: the specular lobe turns about specular_normal, Lambert about n.
+                      BsdfCase{"glossy plastic on a silhouette", params(0, 0.3f), 78, -25}),
     // Test names from the case names ("rough_dielectric"), not the struct's bytes.
     [](const ::testing::TestParamInfo<BsdfCase>& info) {
         std::string name;

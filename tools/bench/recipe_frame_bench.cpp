@@ -42,6 +42,7 @@ int compare_with_cycles(const RecipeFrameComparison& c,
     sweep.push_back(2 * c.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
     for (int spp : sweep) {
         const Ov9dRun r = render_ov9d(spp, 0);
+        write_png(c.out_dir + "/ov9d_spp" + std::to_string(spp) + ".png", r.image);
         ov9d_sweep.push_back({spp, r.rgb_s, rmse_levels(r.image, ov9d_ref.image)});
     }
     const bool cycles = !c.no_cycles && blender_available(c.blender);

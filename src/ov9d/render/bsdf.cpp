@@ -17,23 +17,38 @@ void basis(const Vec3& n, Vec3* t, Vec3* b) {
 
 }  // namespace
 
-Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo)
-    : ng_(ng), wo_world_(wo) {
+Vec3 specular_normal(const Vec3& n, const Vec3& ng, const Vec3& wo) {
+    const Vec3 mirror = 2.0 * n.dot(wo) * n - wo;
+    const double clearance = std::min(0.9 * ng.dot(wo), 0.01);
+    if (mirror.dot(ng) >= clearance) return n;
+    // The mirror direction raised to the clearance, its heading along the surface kept.
+    const Vec3 along = mirror - mirror.dot(ng) * ng;
+    const double length = along.norm();
+    if (!(length > 1e-12) || !(clearance > 0)) return ng;
+    const Vec3 raised = std::sqrt(1.0 - clearance * clearance) * (along / length) + clearance * ng;
+    return (wo + raised).normalized();
+}
+
+Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) : ng_(ng) {
     // Shade from the side the viewer is on: flip both normals to face ωo.
     n_ = n;
     if (ng_.dot(wo) < 0) ng_ = -ng_;
     if (n_.dot(ng_) < 0) n_ = -n_;
-    basis(n_, &t_, &b_);
+    n_spec_ = specular_normal(n_, ng_, wo);
+    basis(n_spec_, &t_, &b_);
     wo_ = to_local(wo);
-    if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // a shading normal turned away from the viewer
+    if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // only when ωo lies in the geometric surface
     wo_.normalize();
-    const float cos_o = static_cast<float>(wo_.z());
-    const float m = std::pow(1.0f - std::clamp(cos_o, 0.0f, 1.0f), 5.0f);
-    specular_ = (p.f0 + (Rgb::Ones() - p.f0) * m) * std::clamp(p.specular_weight, 0.0f, 1.0f);
+    // Schlick's Fresnel at the shading normal, as a shading-normal-only renderer weighs it.
+    const float x = 1.0f - std::clamp(static_cast<float>(n_.dot(wo)), 0.0f, 1.0f);
+    const float x2 = x * x;
+    specular_ =
+        (p.f0 + (Rgb::Ones() - p.f0) * (x2 * x2 * x)) * std::clamp(p.specular_weight, 0.0f, 1.0f);
     diffuse_ = (Rgb::Ones() - specular_).cwiseProduct(p.base_color) *
                ((1.0f - std::clamp(p.metallic, 0.0f, 1.0f)) / float(M_PI));
     const double roughness = std::clamp(double(p.roughness), 0.03, 1.0);
     alpha_ = roughness * roughness;
+    lambda_wo_ = lambda(wo_);
     const double ws = luminance(specular_), wd = luminance(diffuse_) * M_PI;
     p_specular_ = ws + wd > 0 ? std::clamp(ws / (ws + wd), 0.05, 0.95) : 0.5;
 }
@@ -62,13 +77,14 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
     // No test against the geometric surface here: light the shading normal faces but the facet
     // does not (a coarse mesh's terminator) reaches the point if the shadow ray, which starts on
     // the smooth surface, finds it unoccluded; a closed surface's other side occludes real leaks.
+    const double cos_diffuse = wi_world.dot(n_);
+    Rgb f = cos_diffuse > 0 ? Rgb(diffuse_ * float(cos_diffuse)) : Rgb::Zero();
     const Vec3 wi = to_local(wi_world);
-    if (wi.z() <= 0) return Rgb::Zero();
-    Rgb f = diffuse_ * float(wi.z());
+    if (wi.z() <= 0) return f;
     Vec3 h = wo_ + wi;
     if (h.squaredNorm() > 0) {
         h.normalize();
-        const double g2 = 1.0 / (1.0 + lambda(wo_) + lambda(wi));
+        const double g2 = 1.0 / (1.0 + lambda_wo_ + lambda(wi));
         const double spec = ggx_d(h) * g2 / (4.0 * wo_.z());  // × cos θi / cos θi
         f += specular_ * float(spec);
     }
@@ -77,18 +93,27 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
 
 double Bsdf::pdf(const Vec3& wi_world) const {
     if (!same_side(wi_world)) return 0.0;
+    const double pdf_diffuse = std::max(0.0, wi_world.dot(n_)) / M_PI;
     const Vec3 wi = to_local(wi_world);
-    if (wi.z() <= 0) return 0.0;
-    const double pdf_diffuse = wi.z() / M_PI;
-    Vec3 h = wo_ + wi;
     double pdf_spec = 0.0;
-    if (h.squaredNorm() > 0) {
+    Vec3 h = wo_ + wi;
+    if (wi.z() > 0 && h.squaredNorm() > 0) {
         h.normalize();
         // Visible-normal sampling: D_wo(h) / (4 ωo·h) = G1(ωo) D(h) / (4 cos θo).
-        const double g1 = 1.0 / (1.0 + lambda(wo_));
-        pdf_spec = g1 * ggx_d(h) / (4.0 * wo_.z());
+        pdf_spec = ggx_d(h) / ((1.0 + lambda_wo_) * 4.0 * wo_.z());
     }
     return p_specular_ * pdf_spec + (1.0 - p_specular_) * pdf_diffuse;
+}
+
+Vec3 Bsdf::sample_cosine(const Vec2& u) const {
+    // Malley's method about the shading normal, in a frame of its own when the specular lobe
+    // turned away from it.
+    const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
+    const Vec3 local(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
+    if (n_spec_ == n_) return to_world(local);
+    Vec3 t, b;
+    basis(n_, &t, &b);
+    return local.x() * t + local.y() * b + local.z() * n_;
 }
 
 bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {
@@ -108,12 +133,10 @@ bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {
         Vec3 h = Vec3(alpha_ * nh.x(), alpha_ * nh.y(), std::max(1e-9, nh.z())).normalized();
         wi = 2.0 * wo_.dot(h) * h - wo_;
         if (wi.z() <= 0) return false;
+        s->wi = to_world(wi).normalized();
     } else {
-        // Cosine-weighted hemisphere (Malley's method).
-        const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
-        wi = Vec3(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
+        s->wi = sample_cosine(u).normalized();
     }
-    s->wi = to_world(wi).normalized();
     s->pdf = pdf(s->wi);
     if (!(s->pdf > 0)) return false;
     s->weight = eval(s->wi) / float(s->pdf);

@@ -3,6 +3,8 @@
 //   f = F(n·ωo) · f_ggx(F = 1) + (1 − F(n·ωo)) · (1 − metallic) · base / π,
 // F Schlick's Fresnel with F0 = mix(0.04, base, metallic) (or MTL's Ks). White GGX reflects at
 // most 1 (shadowing only loses energy) and Lambert exactly 1, so the mix is ≤ 1 per channel.
+// The GGX lobe turns about its own normal where the shading normal would mirror ωo below the
+// geometric surface (specular_normal); the Lambert lobe and F keep the shading normal.
 #pragma once
 
 #include "ov9d/core/transform.h"
@@ -22,6 +24,15 @@ struct BsdfParams {
 inline Rgb gltf_f0(const Rgb& base, float metallic) {
     return Rgb::Constant(0.04f) * (1.0f - metallic) + base * metallic;
 }
+
+// The normal the specular lobe turns about: the shading normal `n`, unless the mirror image of
+// `wo` about it would leave less than min(0.9 ng·ωo, 0.01) above the geometric surface, as on the
+// silhouette of a smooth-shaded coarse mesh, where the shading normal faces away from the viewer.
+// Then it is the half vector between ωo and the nearest direction that keeps that clearance, so
+// the lobe reflects along the surface instead of into it (Keller et al. 2017, "The Iray light
+// transport simulation and rendering system", the adjustment Cycles makes for glossy closures).
+// All unit; `ng` on the viewer's side.
+Vec3 specular_normal(const Vec3& n, const Vec3& ng, const Vec3& wo);
 
 struct BsdfSample {
     Vec3 wi;           // world (camera-frame) direction, unit
@@ -46,16 +57,19 @@ class Bsdf {
     bool sample(double u_lobe, const Vec2& u, BsdfSample* s) const;
 
   private:
-    Vec3 to_local(const Vec3& v) const { return {v.dot(t_), v.dot(b_), v.dot(n_)}; }
-    Vec3 to_world(const Vec3& v) const { return v.x() * t_ + v.y() * b_ + v.z() * n_; }
+    // The specular lobe's frame (about specular_normal).
+    Vec3 to_local(const Vec3& v) const { return {v.dot(t_), v.dot(b_), v.dot(n_spec_)}; }
+    Vec3 to_world(const Vec3& v) const { return v.x() * t_ + v.y() * b_ + v.z() * n_spec_; }
     double ggx_d(const Vec3& h) const;
     double lambda(const Vec3& w) const;
     bool same_side(const Vec3& wi) const;
+    Vec3 sample_cosine(const Vec2& u) const;  // the Lambert lobe, about n_
 
-    Vec3 n_, t_, b_, ng_, wo_world_;
-    Vec3 wo_;       // local
-    Rgb diffuse_;   // (1 − F(n·ωo)) (1 − metallic) base / π
-    Rgb specular_;  // F(n·ωo)
+    Vec3 n_, n_spec_, t_, b_, ng_;
+    Vec3 wo_;               // in the specular frame
+    double lambda_wo_ = 0;  // Smith's Λ(ωo), shared by every eval and pdf
+    Rgb diffuse_;           // (1 − F(n·ωo)) (1 − metallic) base / π
+    Rgb specular_;          // F(n·ωo)
     double alpha_ = 1.0;
     double p_specular_ = 0.5;
 };

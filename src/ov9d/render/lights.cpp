@@ -8,37 +8,53 @@
 
 namespace ov9d {
 
+namespace {
+
+// The share of every choice spread evenly over the lights that can reach the point: the estimate
+// knows neither occluders nor which way the surface faces.
+constexpr double kUniformShare = 0.1;
+
+}  // namespace
+
 LightSet::LightSet(const FrameScene& scene, std::vector<PointLight> points, const Environment& env)
     : scene_(scene), points_(std::move(points)), env_(env) {
-    std::vector<double> power;
     const auto& rects = scene.rect_lights();
+    rect_entry_.assign(rects.size(), -1);
     for (size_t i = 0; i < rects.size(); ++i) {
         const RectLight& r = rects[i];
         if (!r.radiance.allFinite() || r.radiance.minCoeff() < 0)
             throw Error("render", "rectangle light " + std::to_string(i) +
                                       " has a negative or non-finite radiance");
-        entries_.push_back({Kind::Rect, int(i)});
-        power.push_back(luminance(r.radiance) * r.area() * M_PI * (r.two_sided ? 2 : 1));
+        if (!(luminance(r.radiance) > 0)) continue;
+        rect_entry_[i] = int(entries_.size());
+        entries_.push_back({Kind::Rect, int(i), r.corner + 0.5 * (r.edge_u + r.edge_v), r.normal(),
+                            r.area(), luminance(r.radiance), r.two_sided});
     }
     for (size_t i = 0; i < points_.size(); ++i) {
         const PointLight& pl = points_[i];
         if (!pl.intensity.allFinite() || pl.intensity.minCoeff() < 0 || !pl.position.allFinite())
             throw Error("render", "point light " + std::to_string(i) + " is not finite");
-        entries_.push_back({Kind::Point, int(i)});
-        power.push_back(4.0 * M_PI * luminance(pl.intensity));
+        if (!(luminance(pl.intensity) > 0)) continue;
+        Entry e{Kind::Point, int(i)};
+        e.centre = pl.position;
+        e.luminance = luminance(pl.intensity);
+        entries_.push_back(e);
     }
+    add_emissive_triangles(scene);
+    if (!env.is_black() && env.mean_luminance() > 0) {
+        env_entry_ = int(entries_.size());
+        Entry e{Kind::Environment};
+        e.luminance = env.mean_luminance();
+        entries_.push_back(e);
+    }
+}
 
-    // Emissive triangles of every instance.
+// Emissive triangles of every instance, as one entry of the choice: by power among themselves.
+void LightSet::add_emissive_triangles(const FrameScene& scene) {
     emissive_index_.resize(scene.instances().size());
     std::vector<double> tri_power;
-    double scene_radius = 1.0;
     for (size_t i = 0; i < scene.instances().size(); ++i) {
         const RenderInstance& inst = scene.instances()[i];
-        const Vec3 centre =
-            inst.cam_from_model * (0.5 * (inst.shape->bbox_min() + inst.shape->bbox_max()));
-        scene_radius = std::max(
-            scene_radius,
-            centre.norm() + 0.5 * (inst.shape->bbox_max() - inst.shape->bbox_min()).norm());
         const Mesh* mesh = inst.shape->mesh();
         if (!mesh) continue;
         bool any = false;
@@ -59,35 +75,86 @@ LightSet::LightSet(const FrameScene& scene, std::vector<PointLight> points, cons
             et.e2 = inst.cam_from_model * mesh->positions[tri[2]].cast<double>() - et.p0;
             et.emission = e;
             et.area = 0.5 * et.e1.cross(et.e2).norm();
-            if (!(et.area > 0)) continue;
+            if (!(et.area > 0) || !(luminance(e) > 0)) continue;
             emissive_index_[i][t] = int(emissive_.size());
             emissive_.push_back(et);
             tri_power.push_back(luminance(e) * et.area * M_PI);
         }
     }
-    if (!emissive_.empty()) {
-        emissive_choice_ = Distribution1D(tri_power);
-        emissive_entry_ = int(entries_.size());
-        entries_.push_back({Kind::Emissive, 0});
-        power.push_back(emissive_choice_.total());
+    if (emissive_.empty()) return;
+    emissive_choice_ = Distribution1D(tri_power);
+    Entry group{Kind::Emissive};
+    for (const EmissiveTriangle& t : emissive_) {
+        const double w = luminance(t.emission) * t.area;
+        group.luminance += w;
+        group.centre += w * (t.p0 + (t.e1 + t.e2) / 3.0);
     }
-    if (!env.is_black()) {
-        env_entry_ = int(entries_.size());
-        entries_.push_back({Kind::Environment, 0});
-        // What the environment delivers onto the scene's bounding sphere.
-        power.push_back(env.mean_luminance() * 4.0 * M_PI * M_PI * scene_radius * scene_radius);
+    group.centre /= group.luminance;
+    for (const EmissiveTriangle& t : emissive_)
+        for (const Vec3& q : {t.p0, Vec3(t.p0 + t.e1), Vec3(t.p0 + t.e2)})
+            group.size = std::max(group.size, (q - group.centre).squaredNorm());
+    emissive_entry_ = int(entries_.size());
+    entries_.push_back(group);
+}
+
+double LightSet::estimate(const Entry& e, const Vec3& p) const {
+    switch (e.kind) {
+        case Kind::Rect: {
+            const Vec3 d = p - e.centre;
+            const double height = d.dot(e.normal);          // > 0 on the side it emits towards
+            if (!e.two_sided && !(height > 0)) return 0.0;  // the whole plane faces away
+            const double dist2 = std::max(d.squaredNorm(), 1e-12);
+            // The solid angle seen from afar (area × cos / d²), at most a hemisphere.
+            return e.luminance *
+                   std::min(2.0 * M_PI, e.size * std::abs(height) / (dist2 * std::sqrt(dist2)));
+        }
+        case Kind::Point:
+            return e.luminance / std::max((e.centre - p).squaredNorm(), 1e-12);
+        case Kind::Emissive:
+            return e.luminance / std::max({(e.centre - p).squaredNorm(), e.size, 1e-12});
+        case Kind::Environment:
+            return e.luminance * 2.0 * M_PI;  // the hemisphere above a surface
     }
-    choice_ = Distribution1D(power);
-    rect_pick_.assign(rects.size(), 0.0);
-    for (size_t e = 0; e < entries_.size(); ++e)
-        if (entries_[e].kind == Kind::Rect) rect_pick_[entries_[e].index] = choice_.pmf(int(e));
+    return 0.0;
+}
+
+LightSet::ChoiceTotals LightSet::totals(const Vec3& p) const {
+    ChoiceTotals t;
+    for (const Entry& e : entries_) {
+        const double w = estimate(e, p);
+        t.sum += w;
+        t.reachable += w > 0;
+    }
+    return t;
+}
+
+double LightSet::choice_pmf(const Entry& e, const Vec3& p, const ChoiceTotals& t) const {
+    const double w = estimate(e, p);
+    if (!(w > 0) || t.reachable == 0) return 0.0;
+    return (1.0 - kUniformShare) * w / t.sum + kUniformShare / t.reachable;
+}
+
+double LightSet::choice_pmf(int entry, const Vec3& p) const {
+    if (entry < 0) return 0.0;
+    return choice_pmf(entries_[size_t(entry)], p, totals(p));
 }
 
 bool LightSet::sample(const Vec3& p, double u_choice, const Vec2& u, LightSample* s) const {
-    if (empty()) return false;
-    double pick;
-    const Entry& e = entries_[choice_.sample_discrete(u_choice, &pick)];
-    if (!(pick > 0)) return false;
+    const ChoiceTotals totals_at_p = totals(p);
+    if (totals_at_p.reachable == 0) return false;
+    // Walk the entries' probabilities; rounding leaves u past the end at most to the last one
+    // that can reach p.
+    const Entry* chosen = nullptr;
+    double pick = 0, cumulative = 0;
+    for (const Entry& candidate : entries_) {
+        const double pmf = choice_pmf(candidate, p, totals_at_p);
+        if (!(pmf > 0)) continue;
+        chosen = &candidate;
+        pick = pmf;
+        cumulative += pmf;
+        if (u_choice < cumulative) break;
+    }
+    const Entry& e = *chosen;
     switch (e.kind) {
         case Kind::Rect: {
             const RectLight& r = scene_.rect_lights()[e.index];
@@ -164,7 +231,7 @@ double LightSet::pdf_rect(int rect, const Vec3& p, const Vec3& wi, double distan
     const RectLight& r = scene_.rect_lights()[rect];
     const double cos_l = std::abs(wi.dot(r.normal()));
     if (!(cos_l > 0)) return 0.0;
-    return rect_pick_[rect] * distance * distance / (cos_l * r.area());
+    return choice_pmf(rect_entry_[size_t(rect)], p) * distance * distance / (cos_l * r.area());
 }
 
 Rgb LightSet::rect_radiance(int rect, const Vec3& wi) const {
@@ -173,9 +240,9 @@ Rgb LightSet::rect_radiance(int rect, const Vec3& wi) const {
     return r.radiance;
 }
 
-double LightSet::pdf_environment(const Vec3& wi) const {
+double LightSet::pdf_environment(const Vec3& p, const Vec3& wi) const {
     if (env_entry_ < 0) return 0.0;
-    return choice_.pmf(env_entry_) * env_.pdf(wi);
+    return choice_pmf(env_entry_, p) * env_.pdf(wi);
 }
 
 double LightSet::pdf_emissive(int instance, int prim, const Vec3& p, const Vec3& wi,
@@ -186,7 +253,7 @@ double LightSet::pdf_emissive(int instance, int prim, const Vec3& p, const Vec3&
     const EmissiveTriangle& t = emissive_[idx[prim]];
     const double cos_l = std::abs(wi.dot(n_light));
     if (!(cos_l > 0)) return 0.0;
-    return choice_.pmf(emissive_entry_) * emissive_choice_.pmf(idx[prim]) * distance * distance /
+    return choice_pmf(emissive_entry_, p) * emissive_choice_.pmf(idx[prim]) * distance * distance /
            (cos_l * t.area);
 }
 

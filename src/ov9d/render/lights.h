@@ -1,6 +1,9 @@
 // The lights of a frame, for next-event estimation: rectangle lights, point lights, emissive
-// triangles of the instances, and the environment. One light is chosen per shading point with
-// probability ∝ its estimated power; the returned densities include that choice.
+// triangles of the instances (one light together), and the environment. One light is chosen per
+// shading point, with probability ∝ an estimate of the radiance it sends there times the solid
+// angle it fills (no occlusion, no surface orientation), mixed with a uniform share so that no
+// light the estimate underrates is starved; a one-sided rectangle behind the point, which
+// sends it nothing, is never chosen. The returned densities include that choice.
 #pragma once
 
 #include <vector>
@@ -30,12 +33,12 @@ class LightSet {
   public:
     LightSet(const FrameScene& scene, std::vector<PointLight> points, const Environment& env);
 
-    bool empty() const { return choice_.total() <= 0; }
+    bool empty() const { return entries_.empty(); }
     bool sample(const Vec3& p, double u_choice, const Vec2& u, LightSample* s) const;
 
     // Densities of the same strategy for a direction found by BSDF sampling.
     double pdf_rect(int rect, const Vec3& p, const Vec3& wi, double distance) const;
-    double pdf_environment(const Vec3& wi) const;
+    double pdf_environment(const Vec3& p, const Vec3& wi) const;
     double pdf_emissive(int instance, int prim, const Vec3& p, const Vec3& wi, double distance,
                         const Vec3& n_light) const;
     // Radiance a rectangle light sends along −wi from its side (0 from the back if one-sided).
@@ -43,10 +46,28 @@ class LightSet {
 
   private:
     enum class Kind { Rect, Point, Environment, Emissive };
+    // A light that can give light (zero-radiance lights have none), with what the choice's
+    // estimate needs precomputed.
     struct Entry {
         Kind kind;
-        int index;  // rect or point index; emissive: first triangle in emissive_
+        int index = 0;               // rect or point index
+        Vec3 centre = Vec3::Zero();  // rect: centre; point: position; emissive: power-weighted
+        Vec3 normal = Vec3::Zero();  // rect: the side it emits towards
+        double size = 0;             // rect: area; emissive: squared radius about the centre
+        double luminance = 0;        // rect: radiance's; point: intensity's; environment: mean
+                               // radiance's; emissive: Σ radiance's luminance × area
+        bool two_sided = false;
     };
+    // Radiance × solid angle the entry sends to p, roughly; 0 exactly when it cannot reach p.
+    double estimate(const Entry& e, const Vec3& p) const;
+    // The choice at p: the estimates' sum and how many entries can reach p.
+    struct ChoiceTotals {
+        double sum = 0;
+        int reachable = 0;
+    };
+    ChoiceTotals totals(const Vec3& p) const;
+    double choice_pmf(const Entry& e, const Vec3& p, const ChoiceTotals& t) const;
+    double choice_pmf(int entry, const Vec3& p) const;
     struct EmissiveTriangle {
         int instance, prim;
         Vec3 p0, e1, e2;  // camera frame
@@ -58,9 +79,9 @@ class LightSet {
     std::vector<PointLight> points_;
     const Environment& env_;
     std::vector<Entry> entries_;
-    Distribution1D choice_;
-    std::vector<double> rect_pick_, emissive_pick_;  // pick probability per rect / per triangle
+    std::vector<int> rect_entry_;  // rect → its entry, or −1
     std::vector<EmissiveTriangle> emissive_;
+    void add_emissive_triangles(const FrameScene& scene);
     Distribution1D emissive_choice_;  // among emissive triangles, by power
     int env_entry_ = -1;
     int emissive_entry_ = -1;

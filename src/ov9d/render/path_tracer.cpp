@@ -140,7 +140,7 @@ class PathTracer {
     // A path that left the scene: the background for camera rays, the environment after.
     Rgb escaped(const PathState& path, int depth, int x, int y) const {
         if (depth == 0) return background(path.dir, x, y);
-        const double w = bsdf_sampled_weight(path, lights_.pdf_environment(path.dir));
+        const double w = bsdf_sampled_weight(path, lights_.pdf_environment(path.prev_p, path.dir));
         return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth);
     }
 
