@@ -33,7 +33,8 @@ struct FloorShot {
 
 FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<PointLight>& points,
                       int spp, const Mesh* emitter = nullptr,
-                      const RigidTransform& cam_from_emitter = {}) {
+                      const RigidTransform& cam_from_emitter = {},
+                      const Environment& environment = Environment()) {
     EmbreeDevice device;
     Mesh floor = test::square_mesh(4000);
     floor.materials[0].specular_weight = 0.0f;  // Lambert only
@@ -48,14 +49,13 @@ FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<Poi
         instances.push_back({&*emitter_shape, cam_from_emitter, true});
     }
     FrameScene scene(device, instances, rects);
-    const Environment black;
-    const LightSet lights(scene, points, black);
+    const LightSet lights(scene, points, environment);
     Camera cam = test::small_camera(33, 33);
     cam.K << 300, 0, 16.5, 0, 300, 16.5, 0, 0, 1;
     RenderSettings settings;
     settings.spp = spp;
     settings.max_depth = 2;  // direct light only: the floor cannot see itself
-    RgbImage img = render_rgb(scene, cam, lights, black, Background{}, settings);
+    RgbImage img = render_rgb(scene, cam, lights, environment, Background{}, settings);
     return {img.linear[16 * 33 + 16], Vec3(0, 0, 1000)};
 }
 
@@ -158,6 +158,20 @@ TEST(Lights, TheChoiceFollowsWhatEachLightSendsToThePointAndStarvesNone) {
     EXPECT_NEAR(picks_near / double(n), 0.9 * 100 / 101 + 0.05, 0.002);
     EXPECT_NEAR(picks_far / double(n), 0.9 * 1 / 101 + 0.05, 0.002);
     EXPECT_EQ(picks_behind, 0);
+}
+
+TEST(Lights, ARectangleLightHidesNothingBehindIt) {
+    // A 2 × 2 m light between the camera and the floor, its emitting face towards the camera:
+    // the camera sees that face (5) and, through it, the floor, which still sees the whole sky
+    // (shadow rays pass lights, so every other ray must too): L_sky × albedo 1 = 0.5.
+    RectLight light;
+    light.corner = Vec3(-1000, -1000, 500);
+    light.edge_u = Vec3(0, 2000, 0);
+    light.edge_v = Vec3(2000, 0, 0);  // u × v = −z: towards the camera, away from the floor
+    light.radiance = Rgb(5, 5, 5);
+    const Environment sky(Rgb(0.5f, 0.5f, 0.5f));
+    FloorShot shot = shoot_floor({light}, {}, 256, nullptr, {}, sky);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], 5.0 + 0.5, 0.01) << c;
 }
 
 TEST(Lights, ZeroPowerLightsGiveBlackNotNan) {

@@ -255,9 +255,7 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
 
     Sweeps sw;
     // One point beyond each end, so Cycles' RMSEs stay inside ov9d's range.
-    std::vector<int> sweep = opt.spp;
-    if (sweep.front() >= 2) sweep.insert(sweep.begin(), sweep.front() / 2);
-    sweep.push_back(2 * opt.spp.back());
+    const std::vector<int> sweep = bracketing_sweep(opt.spp);
     Table table({"spp", "ov9d frame s", "ov9d RMSE own", "ov9d RMSE common", "Cycles render_s",
                  "Cycles sampling s", "Cycles RMSE own", "Cycles RMSE common"});
     for (size_t i = 0; i < sweep.size(); ++i) {

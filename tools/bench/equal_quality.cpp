@@ -23,4 +23,13 @@ double seconds_to_reach(const std::vector<SweepPoint>& sweep, double target_rmse
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+std::vector<int> bracketing_sweep(const std::vector<int>& spp) {
+    std::vector<int> sweep = spp;
+    if (sweep.empty()) return sweep;
+    if (sweep.front() >= 2) sweep.insert(sweep.begin(), sweep.front() / 2);
+    sweep.push_back(2 * spp.back());
+    sweep.push_back(4 * spp.back());
+    return sweep;
+}
+
 }  // namespace ov9d::bench

@@ -17,4 +17,9 @@ struct SweepPoint {
 // bracket it; NaN if no pair does (the target is outside the sweep: no extrapolation).
 double seconds_to_reach(const std::vector<SweepPoint>& sweep, double target_rmse);
 
+// The sample counts to sweep one renderer over so that it brackets the other's errors at
+// `spp`: half the smallest below (a renderer less noisy per sample), twice and four times the
+// largest above (one noisier).
+std::vector<int> bracketing_sweep(const std::vector<int>& spp);
+
 }  // namespace ov9d::bench

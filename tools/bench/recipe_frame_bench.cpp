@@ -1,5 +1,6 @@
 #include "recipe_frame_bench.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -38,8 +39,7 @@ int compare_with_cycles(const RecipeFrameComparison& c,
     std::printf("ov9d reference: %d spp, rgb %.1f s, mean level %.2f\n", c.ref_spp, ov9d_ref.rgb_s,
                 mean_level(ov9d_ref.image));
     std::vector<SweepPoint> ov9d_sweep;
-    std::vector<int> sweep = c.spp;
-    sweep.push_back(2 * c.spp.back());  // so Cycles' last RMSE stays inside ov9d's range
+    const std::vector<int> sweep = bracketing_sweep(c.spp);
     for (int spp : sweep) {
         const Ov9dRun r = render_ov9d(spp, 0);
         write_png(c.out_dir + "/ov9d_spp" + std::to_string(spp) + ".png", r.image);
@@ -66,9 +66,11 @@ int compare_with_cycles(const RecipeFrameComparison& c,
     for (size_t i = 0; i < sweep.size(); ++i) {
         std::vector<std::string> row{std::to_string(sweep[i]), fmt(ov9d_sweep[i].seconds),
                                      fmt(ov9d_sweep[i].rmse)};
-        if (i < cycles_runs.size())
-            row.insert(row.end(), {fmt(cycles_runs[i].sampling_s),
-                                   fmt(rmse_levels(cycles_runs[i].image, cycles_ref->image))});
+        const auto at = std::find(c.spp.begin(), c.spp.end(), sweep[i]);
+        const size_t k = size_t(at - c.spp.begin());
+        if (at != c.spp.end() && k < cycles_runs.size())
+            row.insert(row.end(), {fmt(cycles_runs[k].sampling_s),
+                                   fmt(rmse_levels(cycles_runs[k].image, cycles_ref->image))});
         table.add(row);
     }
     std::printf("\nSweep (RMSE in 8-bit sRGB levels against each renderer's own reference):\n");

@@ -82,13 +82,16 @@ class PathTracer {
         Vec2 u_first_light(u0[2], u0[3]);
         Rgb L = Rgb::Zero();
         for (int depth = 0;; ++depth) {
-            const RTCRayHit rh = intersect(path, depth);
+            RTCRayHit rh = intersect(path, depth);
+            // A rectangle light is seen but not solid: shadow rays pass it (as Cycles' lamps),
+            // so the path adds what it sends and looks on past it.
+            while (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID &&
+                   rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
+                L += rect_light_seen(path, depth, rh);
+                rh = intersect(path, depth, rh.ray.tfar * (1.0f + 1e-5f));
+            }
             if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
                 L += escaped(path, depth, x, y);
-                break;
-            }
-            if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
-                L += rect_light_seen(path, depth, rh);
                 break;
             }
             const int inst_id = int(rh.hit.instID[0]);
@@ -118,13 +121,14 @@ class PathTracer {
         return camera_ray_dir(cam_, x + offset.x(), y + offset.y()).normalized();
     }
 
-    // The closest surface along the path's next segment. Camera rays see rect lights only if
-    // asked (Cycles' lamps are invisible to them).
-    RTCRayHit intersect(const PathState& path, int depth) const {
+    // The closest surface along the path's next segment beyond `tnear`. Camera rays see rect
+    // lights only if asked (Cycles' lamps are invisible to them).
+    RTCRayHit intersect(const PathState& path, int depth, float tnear = 0.0f) const {
         const bool lights_seen = depth > 0 || settings_.lights_visible_to_camera;
         RTCRayHit rh = ray_hit_query(path.org.cast<float>(), path.dir.cast<float>(),
                                      std::numeric_limits<float>::infinity(),
                                      lights_seen ? kSolidMask | kLightMask : kSolidMask);
+        rh.ray.tnear = tnear;
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         rtcIntersect1(scene_.scene(), &ctx, &rh);
