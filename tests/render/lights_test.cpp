@@ -149,14 +149,15 @@ TEST(Lights, TheChoiceFollowsWhatEachLightSendsToThePointAndStarvesNone) {
     const int n = 10000;
     for (int i = 0; i < n; ++i) {
         LightSample s;
-        ASSERT_TRUE(lights.sample(Vec3::Zero(), (i + 0.5) / n, Vec2(0.5, 0.5), &s));
+        ASSERT_TRUE(
+            lights.sample({Vec3::Zero(), Vec3::UnitZ()}, (i + 0.5) / n, Vec2(0.5, 0.5), &s));
         picks_near += s.distance < 1000 && s.wi.z() > 0;
         picks_far += s.distance > 1000;
         picks_behind += s.wi.z() < 0;
     }
-    // 90% by the estimate (100 : 1), 10% shared evenly by the two that reach the point.
-    EXPECT_NEAR(picks_near / double(n), 0.9 * 100 / 101 + 0.05, 0.002);
-    EXPECT_NEAR(picks_far / double(n), 0.9 * 1 / 101 + 0.05, 0.002);
+    // 95% by the estimate (100 : 1), 5% shared evenly by the two that reach the point.
+    EXPECT_NEAR(picks_near / double(n), 0.95 * 100 / 101 + 0.025, 0.002);
+    EXPECT_NEAR(picks_far / double(n), 0.95 * 1 / 101 + 0.025, 0.002);
     EXPECT_EQ(picks_behind, 0);
 }
 
@@ -172,6 +173,23 @@ TEST(Lights, ARectangleLightHidesNothingBehindIt) {
     const Environment sky(Rgb(0.5f, 0.5f, 0.5f));
     FloorShot shot = shoot_floor({light}, {}, 256, nullptr, {}, sky);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], 5.0 + 0.5, 0.01) << c;
+}
+
+TEST(Lights, ARectangleUnderASkyAddsItsFormFactorToTheSkys) {
+    // The first test's light with a uniform sky: the choice now weighs three kinds of estimate
+    // (a rectangle, a constant environment) and MIS must still add up.
+    RectLight light;
+    light.corner = Vec3(100, -300, 700);
+    light.edge_u = Vec3(400, 0, 0);
+    light.edge_v = Vec3(0, 600, 0);
+    light.radiance = Rgb(2, 2, 2);
+    const Environment sky(Rgb(0.5f, 0.5f, 0.5f));
+    FloorShot shot = shoot_floor({light}, {}, 256, nullptr, {}, sky);
+    const double E =
+        2 * corner_irradiance(2, 500, 300, 300) - 2 * corner_irradiance(2, 100, 300, 300);
+    // The sky behind the light still reaches the floor: lights block nothing.
+    const double expected = E / M_PI + 0.5;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
 }
 
 TEST(Lights, ZeroPowerLightsGiveBlackNotNan) {

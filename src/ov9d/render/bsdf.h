@@ -55,6 +55,8 @@ class Bsdf {
     double pdf(const Vec3& wi) const;
     // `u_lobe` picks the lobe; `u` the direction in it. Returns false if no direction.
     bool sample(double u_lobe, const Vec2& u, BsdfSample* s) const;
+    // The shading normal, turned to the viewer's side.
+    const Vec3& normal() const { return n_; }
 
   private:
     // The specular lobe's frame (about specular_normal).

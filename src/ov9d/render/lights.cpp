@@ -11,8 +11,10 @@ namespace ov9d {
 namespace {
 
 // The share of every choice spread evenly over the lights that can reach the point: the estimate
-// knows neither occluders nor which way the surface faces.
-constexpr double kUniformShare = 0.1;
+// knows no occluders.
+constexpr double kUniformShare = 0.05;
+// What a constant environment's estimate keeps (see estimate()).
+constexpr double kConstantEnvironmentShare = 0.25;
 
 }  // namespace
 
@@ -27,8 +29,14 @@ LightSet::LightSet(const FrameScene& scene, std::vector<PointLight> points, cons
                                       " has a negative or non-finite radiance");
         if (!(luminance(r.radiance) > 0)) continue;
         rect_entry_[i] = int(entries_.size());
-        entries_.push_back({Kind::Rect, int(i), r.corner + 0.5 * (r.edge_u + r.edge_v), r.normal(),
-                            r.area(), luminance(r.radiance), r.two_sided});
+        Entry e{Kind::Rect, int(i)};
+        e.centre = r.corner + 0.5 * (r.edge_u + r.edge_v);
+        e.normal = r.normal();
+        e.size = r.area();
+        e.radius = 0.5 * (r.edge_u + r.edge_v).norm();
+        e.luminance = luminance(r.radiance);
+        e.two_sided = r.two_sided;
+        entries_.push_back(e);
     }
     for (size_t i = 0; i < points_.size(); ++i) {
         const PointLight& pl = points_[i];
@@ -97,59 +105,103 @@ void LightSet::add_emissive_triangles(const FrameScene& scene) {
     entries_.push_back(group);
 }
 
-double LightSet::estimate(const Entry& e, const Vec3& p) const {
+namespace {
+
+// A bound on the largest cosine to n over a light seen in the unit direction `to_centre` with
+// angular radius asin(sin_radius): cos(θc − r) ≤ cos θc + sin r, clamped to [0, 1]. Cheap, and 0
+// only for a light wholly below the horizon, which is all the choice needs.
+double facing(const Vec3& n, const Vec3& to_centre, double sin_radius) {
+    return std::clamp(n.dot(to_centre) + sin_radius, 0.0, 1.0);
+}
+
+}  // namespace
+
+double LightSet::estimate(const Entry& e, const Receiver& at, bool* reachable) const {
+    const bool oriented = at.n.squaredNorm() > 0;
+    *reachable = true;
     switch (e.kind) {
         case Kind::Rect: {
-            const Vec3 d = p - e.centre;
-            const double height = d.dot(e.normal);          // > 0 on the side it emits towards
-            if (!e.two_sided && !(height > 0)) return 0.0;  // the whole plane faces away
-            const double dist2 = std::max(d.squaredNorm(), 1e-12);
+            const Vec3 d = at.p - e.centre;
+            const double height = d.dot(e.normal);  // > 0 on the side it emits towards
+            if (!e.two_sided && !(height > 0)) {
+                *reachable = false;  // the whole plane faces away
+                return 0.0;
+            }
+            const double dist2 = std::max(d.squaredNorm(), 1e-12), dist = std::sqrt(dist2);
             // The solid angle seen from afar (area × cos / d²), at most a hemisphere.
-            return e.luminance *
-                   std::min(2.0 * M_PI, e.size * std::abs(height) / (dist2 * std::sqrt(dist2)));
+            const double omega = std::min(2.0 * M_PI, e.size * std::abs(height) / (dist2 * dist));
+            const double cosine =
+                oriented ? facing(at.n, -d / dist, std::min(1.0, e.radius / dist)) : 1.0;
+            return e.luminance * omega * cosine;
         }
-        case Kind::Point:
-            return e.luminance / std::max((e.centre - p).squaredNorm(), 1e-12);
+        case Kind::Point: {
+            const Vec3 d = e.centre - at.p;
+            const double dist2 = std::max(d.squaredNorm(), 1e-12);
+            const double cosine = oriented ? facing(at.n, d / std::sqrt(dist2), 0.0) : 1.0;
+            return e.luminance * cosine / dist2;
+        }
         case Kind::Emissive:
-            return e.luminance / std::max({(e.centre - p).squaredNorm(), e.size, 1e-12});
+            return e.luminance / std::max({(e.centre - at.p).squaredNorm(), e.size, 1e-12});
         case Kind::Environment:
-            return e.luminance * 2.0 * M_PI;  // the hemisphere above a surface
+            // A uniform sky's irradiance on a plane; a constant one counts a quarter of it, as BSDF
+            // sampling finds light that comes from everywhere as well as light sampling does.
+            return e.luminance * M_PI * (env_.is_constant() ? kConstantEnvironmentShare : 1.0);
     }
     return 0.0;
 }
 
-LightSet::ChoiceTotals LightSet::totals(const Vec3& p) const {
+LightSet::ChoiceTotals LightSet::totals(const Receiver& at) const {
     ChoiceTotals t;
     for (const Entry& e : entries_) {
-        const double w = estimate(e, p);
-        t.sum += w;
-        t.reachable += w > 0;
+        bool reachable;
+        t.sum += estimate(e, at, &reachable);
+        t.reachable += reachable;
     }
     return t;
 }
 
-double LightSet::choice_pmf(const Entry& e, const Vec3& p, const ChoiceTotals& t) const {
-    const double w = estimate(e, p);
-    if (!(w > 0) || t.reachable == 0) return 0.0;
+double LightSet::choice_pmf(const Entry& e, const Receiver& at, const ChoiceTotals& t) const {
+    bool reachable;
+    const double w = estimate(e, at, &reachable);
+    return choice_pmf(w, reachable, t);
+}
+
+double LightSet::choice_pmf(double w, bool reachable, const ChoiceTotals& t) {
+    if (!reachable) return 0.0;
+    // All below the horizon by the estimate (only a glossy lobe past it can gather): uniform.
+    if (!(t.sum > 0)) return 1.0 / t.reachable;
     return (1.0 - kUniformShare) * w / t.sum + kUniformShare / t.reachable;
 }
 
-double LightSet::choice_pmf(int entry, const Vec3& p) const {
+double LightSet::choice_pmf(int entry, const Receiver& at) const {
     if (entry < 0) return 0.0;
-    return choice_pmf(entries_[size_t(entry)], p, totals(p));
+    return choice_pmf(entries_[size_t(entry)], at, totals(at));
 }
 
-bool LightSet::sample(const Vec3& p, double u_choice, const Vec2& u, LightSample* s) const {
-    const ChoiceTotals totals_at_p = totals(p);
+bool LightSet::sample(const Receiver& at, double u_choice, const Vec2& u, LightSample* s) const {
+    const Vec3& p = at.p;
+    // The estimates once, kept for the walk when there are few lights (always, in recipes).
+    constexpr size_t kKept = 8;
+    double kept[kKept];
+    bool kept_reachable[kKept];
+    ChoiceTotals totals_at_p;
+    for (size_t i = 0; i < entries_.size(); ++i) {
+        bool reachable;
+        const double w = estimate(entries_[i], at, &reachable);
+        if (i < kKept) kept[i] = w, kept_reachable[i] = reachable;
+        totals_at_p.sum += w;
+        totals_at_p.reachable += reachable;
+    }
     if (totals_at_p.reachable == 0) return false;
     // Walk the entries' probabilities; rounding leaves u past the end at most to the last one
     // that can reach p.
     const Entry* chosen = nullptr;
     double pick = 0, cumulative = 0;
-    for (const Entry& candidate : entries_) {
-        const double pmf = choice_pmf(candidate, p, totals_at_p);
+    for (size_t i = 0; i < entries_.size(); ++i) {
+        const double pmf = i < kKept ? choice_pmf(kept[i], kept_reachable[i], totals_at_p)
+                                     : choice_pmf(entries_[i], at, totals_at_p);
         if (!(pmf > 0)) continue;
-        chosen = &candidate;
+        chosen = &entries_[i];
         pick = pmf;
         cumulative += pmf;
         if (u_choice < cumulative) break;
@@ -164,12 +216,12 @@ bool LightSet::sample(const Vec3& p, double u_choice, const Vec2& u, LightSample
             if (!(dist2 > 0)) return false;
             const double dist = std::sqrt(dist2);
             d /= dist;
-            const double cos_l = -d.dot(r.normal());
+            const double cos_l = -d.dot(e.normal);
             if (!(cos_l > 0) && !r.two_sided) return false;
             s->wi = d;
             s->distance = dist;
             s->radiance = r.radiance;
-            s->pdf = pick * dist2 / (std::abs(cos_l) * r.area());
+            s->pdf = pick * dist2 / (std::abs(cos_l) * e.size);
             s->delta = false;
             return s->pdf > 0 && std::isfinite(s->pdf);
         }
@@ -227,11 +279,13 @@ bool LightSet::sample(const Vec3& p, double u_choice, const Vec2& u, LightSample
     return false;
 }
 
-double LightSet::pdf_rect(int rect, const Vec3& p, const Vec3& wi, double distance) const {
-    const RectLight& r = scene_.rect_lights()[rect];
-    const double cos_l = std::abs(wi.dot(r.normal()));
+double LightSet::pdf_rect(int rect, const Receiver& at, const Vec3& wi, double distance) const {
+    const int entry = rect_entry_[size_t(rect)];
+    if (entry < 0) return 0.0;  // a black rectangle: never chosen
+    const Entry& e = entries_[size_t(entry)];
+    const double cos_l = std::abs(wi.dot(e.normal));
     if (!(cos_l > 0)) return 0.0;
-    return choice_pmf(rect_entry_[size_t(rect)], p) * distance * distance / (cos_l * r.area());
+    return choice_pmf(entry, at) * distance * distance / (cos_l * e.size);
 }
 
 Rgb LightSet::rect_radiance(int rect, const Vec3& wi) const {
@@ -240,12 +294,12 @@ Rgb LightSet::rect_radiance(int rect, const Vec3& wi) const {
     return r.radiance;
 }
 
-double LightSet::pdf_environment(const Vec3& p, const Vec3& wi) const {
+double LightSet::pdf_environment(const Receiver& at, const Vec3& wi) const {
     if (env_entry_ < 0) return 0.0;
-    return choice_pmf(env_entry_, p) * env_.pdf(wi);
+    return choice_pmf(env_entry_, at) * env_.pdf(wi);
 }
 
-double LightSet::pdf_emissive(int instance, int prim, const Vec3& p, const Vec3& wi,
+double LightSet::pdf_emissive(int instance, int prim, const Receiver& at, const Vec3& wi,
                               double distance, const Vec3& n_light) const {
     if (emissive_entry_ < 0 || instance >= int(emissive_index_.size())) return 0.0;
     const auto& idx = emissive_index_[instance];
@@ -253,7 +307,7 @@ double LightSet::pdf_emissive(int instance, int prim, const Vec3& p, const Vec3&
     const EmissiveTriangle& t = emissive_[idx[prim]];
     const double cos_l = std::abs(wi.dot(n_light));
     if (!(cos_l > 0)) return 0.0;
-    return choice_pmf(emissive_entry_, p) * emissive_choice_.pmf(idx[prim]) * distance * distance /
+    return choice_pmf(emissive_entry_, at) * emissive_choice_.pmf(idx[prim]) * distance * distance /
            (cos_l * t.area);
 }
 

@@ -1,9 +1,11 @@
 // The lights of a frame, for next-event estimation: rectangle lights, point lights, emissive
 // triangles of the instances (one light together), and the environment. One light is chosen per
-// shading point, with probability ∝ an estimate of the radiance it sends there times the solid
-// angle it fills (no occlusion, no surface orientation), mixed with a uniform share so that no
-// light the estimate underrates is starved; a one-sided rectangle behind the point, which
-// sends it nothing, is never chosen. The returned densities include that choice.
+// shading point, with probability ∝ an estimate of the irradiance it sends there (radiance ×
+// solid angle × a bound on the cosine to the shading normal over the light; no occlusion; a
+// constant environment, which BSDF sampling finds as well, counts a quarter), mixed with a
+// uniform share so that no light the estimate underrates is starved; a one-sided rectangle
+// behind the point, which sends it nothing, is never chosen. The returned densities include
+// that choice.
 #pragma once
 
 #include <vector>
@@ -21,6 +23,14 @@ struct PointLight {
     Rgb intensity{1, 1, 1};
 };
 
+// Where light is gathered: the shading point and the shading normal on the viewer's side (unit;
+// zero: no side preferred), camera frame. Sampling and the densities for MIS must be given the
+// same receiver.
+struct Receiver {
+    Vec3 p = Vec3::Zero();
+    Vec3 n = Vec3::Zero();
+};
+
 struct LightSample {
     Vec3 wi;              // unit, from the shading point towards the light
     double distance = 0;  // to the light's surface; infinity for the environment
@@ -34,12 +44,12 @@ class LightSet {
     LightSet(const FrameScene& scene, std::vector<PointLight> points, const Environment& env);
 
     bool empty() const { return entries_.empty(); }
-    bool sample(const Vec3& p, double u_choice, const Vec2& u, LightSample* s) const;
+    bool sample(const Receiver& at, double u_choice, const Vec2& u, LightSample* s) const;
 
     // Densities of the same strategy for a direction found by BSDF sampling.
-    double pdf_rect(int rect, const Vec3& p, const Vec3& wi, double distance) const;
-    double pdf_environment(const Vec3& p, const Vec3& wi) const;
-    double pdf_emissive(int instance, int prim, const Vec3& p, const Vec3& wi, double distance,
+    double pdf_rect(int rect, const Receiver& at, const Vec3& wi, double distance) const;
+    double pdf_environment(const Receiver& at, const Vec3& wi) const;
+    double pdf_emissive(int instance, int prim, const Receiver& at, const Vec3& wi, double distance,
                         const Vec3& n_light) const;
     // Radiance a rectangle light sends along −wi from its side (0 from the back if one-sided).
     Rgb rect_radiance(int rect, const Vec3& wi) const;
@@ -54,20 +64,23 @@ class LightSet {
         Vec3 centre = Vec3::Zero();  // rect: centre; point: position; emissive: power-weighted
         Vec3 normal = Vec3::Zero();  // rect: the side it emits towards
         double size = 0;             // rect: area; emissive: squared radius about the centre
+        double radius = 0;           // rect: half its diagonal
         double luminance = 0;        // rect: radiance's; point: intensity's; environment: mean
-                               // radiance's; emissive: Σ radiance's luminance × area
+                                     // radiance's; emissive: Σ radiance's luminance × area
         bool two_sided = false;
     };
-    // Radiance × solid angle the entry sends to p, roughly; 0 exactly when it cannot reach p.
-    double estimate(const Entry& e, const Vec3& p) const;
-    // The choice at p: the estimates' sum and how many entries can reach p.
+    // Roughly the irradiance the entry sends to the receiver; `reachable` false exactly when
+    // it sends nothing whatever the surface (the back of a one-sided rectangle).
+    double estimate(const Entry& e, const Receiver& at, bool* reachable) const;
+    // The choice at a receiver: the estimates' sum and how many entries can reach it.
     struct ChoiceTotals {
         double sum = 0;
         int reachable = 0;
     };
-    ChoiceTotals totals(const Vec3& p) const;
-    double choice_pmf(const Entry& e, const Vec3& p, const ChoiceTotals& t) const;
-    double choice_pmf(int entry, const Vec3& p) const;
+    ChoiceTotals totals(const Receiver& at) const;
+    double choice_pmf(const Entry& e, const Receiver& at, const ChoiceTotals& t) const;
+    double choice_pmf(int entry, const Receiver& at) const;
+    static double choice_pmf(double estimate, bool reachable, const ChoiceTotals& t);
     struct EmissiveTriangle {
         int instance, prim;
         Vec3 p0, e1, e2;  // camera frame

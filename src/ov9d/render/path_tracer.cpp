@@ -43,6 +43,7 @@ struct PathState {
     Rgb beta = Rgb::Ones();   // throughput
     double prev_pdf = 0.0;    // solid-angle pdf of the BSDF sample that led here; 0 at the camera
     Vec3 prev_p = Vec3::Zero();
+    Vec3 prev_n = Vec3::Zero();  // the shading normal there, on the viewer's side
 };
 
 class PathTracer {
@@ -144,22 +145,24 @@ class PathTracer {
     // A path that left the scene: the background for camera rays, the environment after.
     Rgb escaped(const PathState& path, int depth, int x, int y) const {
         if (depth == 0) return background(path.dir, x, y);
-        const double w = bsdf_sampled_weight(path, lights_.pdf_environment(path.prev_p, path.dir));
+        const double w = bsdf_sampled_weight(
+            path, lights_.pdf_environment({path.prev_p, path.prev_n}, path.dir));
         return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth);
     }
 
     Rgb rect_light_seen(const PathState& path, int depth, const RTCRayHit& rh) const {
         const int rect = int(rh.hit.geomID - scene_.first_light_geom());
         const Rgb Le = lights_.rect_radiance(rect, path.dir);
-        const double w =
-            bsdf_sampled_weight(path, lights_.pdf_rect(rect, path.prev_p, path.dir, rh.ray.tfar));
+        const double w = bsdf_sampled_weight(
+            path, lights_.pdf_rect(rect, {path.prev_p, path.prev_n}, path.dir, rh.ray.tfar));
         return clamped(path.beta.cwiseProduct(Le) * float(w), depth);
     }
 
     Rgb emission_seen(const PathState& path, int depth, int inst_id, const SurfaceHit& hit,
                       const ShadingPoint& sp) const {
         const double w = bsdf_sampled_weight(
-            path, lights_.pdf_emissive(inst_id, hit.prim, path.prev_p, path.dir, hit.t, sp.ng));
+            path, lights_.pdf_emissive(inst_id, hit.prim, {path.prev_p, path.prev_n}, path.dir,
+                                       hit.t, sp.ng));
         return clamped(path.beta.cwiseProduct(sp.emission) * float(w), depth);
     }
 
@@ -173,7 +176,7 @@ class PathTracer {
         const double u_light = sampler.next_1d();
         const Vec2 u_light2 = u_position ? *u_position : sampler.next_2d();
         LightSample ls;
-        if (!lights_.sample(sp.p, u_light, u_light2, &ls)) return Rgb::Zero();
+        if (!lights_.sample({sp.p, bsdf.normal()}, u_light, u_light2, &ls)) return Rgb::Zero();
         const Rgb f = bsdf.eval(ls.wi);
         if (!(f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0)) return Rgb::Zero();
         if (!unoccluded(sp, ls)) return Rgb::Zero();
@@ -216,6 +219,7 @@ class PathTracer {
         path->beta = path->beta.cwiseProduct(bs.weight);
         path->prev_pdf = bs.pdf;
         path->prev_p = sp.p;
+        path->prev_n = bsdf.normal();
         path->org = offset_origin(sp.p, sp.ng, bs.wi);
         path->dir = bs.wi;
         if (depth + 1 >= settings_.rr_start_depth && !survives_roulette(u_rr, &path->beta))
