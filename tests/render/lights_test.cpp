@@ -59,20 +59,28 @@ FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<Poi
     return {img.linear[16 * 33 + 16], Vec3(0, 0, 1000)};
 }
 
-TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
-    // A 400 × 600 mm light 300 mm in front of the floor, off to the side so it does not hide
-    // the centre pixel: x in [100, 500], y in [−300, 300], facing the floor (edge_u × edge_v =
-    // +z, away from the camera).
+// A 400 × 600 mm light of radiance 2, 300 mm in front of the floor, off to the side so it does
+// not hide the centre pixel: x in [100, 500], y in [−300, 300], facing the floor (edge_u × edge_v
+// = +z, away from the camera).
+RectLight side_light() {
     RectLight light;
     light.corner = Vec3(100, -300, 700);
     light.edge_u = Vec3(400, 0, 0);
     light.edge_v = Vec3(0, 600, 0);
     light.radiance = Rgb(2, 2, 2);
-    FloorShot shot = shoot_floor({light}, {}, 256);
-    // The point (0, 0, 1000) sees the light at height h = 300; by superposition of corner
-    // rectangles: [0,500]×[−300,300] minus [0,100]×[−300,300].
+    return light;
+}
+
+// Its irradiance at the floor point (0, 0, 1000), height h = 300, by superposition of corner
+// rectangles: [0,500]×[−300,300] minus [0,100]×[−300,300].
+double side_light_irradiance() {
     const double h = 300, L = 2;
-    const double E = 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
+    return 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
+}
+
+TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
+    FloorShot shot = shoot_floor({side_light()}, {}, 256);
+    const double E = side_light_irradiance();
     const double expected = E / M_PI;  // Lambert, albedo 1
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
 }
@@ -84,8 +92,7 @@ TEST(Lights, EmissiveMeshIrradianceIsTheFormFactorToo) {
     panel.materials[0].emission = Eigen::Vector3f(2, 2, 2);
     panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
     FloorShot shot = shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)});
-    const double h = 300, L = 2;
-    const double E = 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
+    const double E = side_light_irradiance();
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
 }
 
@@ -106,19 +113,14 @@ TEST(Lights, LightsAtVeryDifferentDistancesAddUp) {
     // The choice weighs each light by what it sends to the shading point: a near rectangle, a
     // far one thirty times dimmer there, and a point light. Whatever it picks, the three
     // closed forms add up.
-    RectLight near_light;
-    near_light.corner = Vec3(100, -300, 700);
-    near_light.edge_u = Vec3(400, 0, 0);
-    near_light.edge_v = Vec3(0, 600, 0);
-    near_light.radiance = Rgb(2, 2, 2);
+    const RectLight near_light = side_light();
     RectLight far_light = near_light;  // 3000 mm above the floor, beside the camera
     far_light.corner = Vec3(-1500, -300, -2000);
     far_light.radiance = Rgb(2, 2, 2);
     const Vec3 pos(-300, 200, 800);
     const Rgb intensity(3e4f, 3e4f, 3e4f);
     FloorShot shot = shoot_floor({near_light, far_light}, {{pos, intensity}}, 512);
-    const double E_near =
-        2 * corner_irradiance(2, 500, 300, 300) - 2 * corner_irradiance(2, 100, 300, 300);
+    const double E_near = side_light_irradiance();
     // The far light: [−1500, −1100] × [−300, 300] at height 3000 from the point (0, 0).
     const double E_far =
         2 * corner_irradiance(2, 1500, 300, 3000) - 2 * corner_irradiance(2, 1100, 300, 3000);
@@ -178,15 +180,9 @@ TEST(Lights, ARectangleLightHidesNothingBehindIt) {
 TEST(Lights, ARectangleUnderASkyAddsItsFormFactorToTheSkys) {
     // The first test's light with a uniform sky: the choice now weighs three kinds of estimate
     // (a rectangle, a constant environment) and MIS must still add up.
-    RectLight light;
-    light.corner = Vec3(100, -300, 700);
-    light.edge_u = Vec3(400, 0, 0);
-    light.edge_v = Vec3(0, 600, 0);
-    light.radiance = Rgb(2, 2, 2);
     const Environment sky(Rgb(0.5f, 0.5f, 0.5f));
-    FloorShot shot = shoot_floor({light}, {}, 256, nullptr, {}, sky);
-    const double E =
-        2 * corner_irradiance(2, 500, 300, 300) - 2 * corner_irradiance(2, 100, 300, 300);
+    FloorShot shot = shoot_floor({side_light()}, {}, 256, nullptr, {}, sky);
+    const double E = side_light_irradiance();
     // The sky behind the light still reaches the floor: lights block nothing.
     const double expected = E / M_PI + 0.5;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
