@@ -89,7 +89,10 @@ class PathTracer {
             while (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID &&
                    rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
                 L += rect_light_seen(path, depth, rh);
-                rh = intersect(path, depth, rh.ray.tfar * (1.0f + 1e-5f));
+                // Strictly beyond it, even a hit at t = 0 (a ray starting on the light).
+                rh = intersect(
+                    path, depth,
+                    std::max(rh.ray.tfar * (1.0f + 1e-5f), std::nextafter(rh.ray.tfar, HUGE_VALF)));
             }
             if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
                 L += escaped(path, depth, x, y);
