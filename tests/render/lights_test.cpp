@@ -161,6 +161,19 @@ TEST(Lights, TheChoiceFollowsWhatEachLightSendsToThePointAndStarvesNone) {
     EXPECT_NEAR(picks_near / double(n), 0.95 * 100 / 101 + 0.025, 0.002);
     EXPECT_NEAR(picks_far / double(n), 0.95 * 1 / 101 + 0.025, 0.002);
     EXPECT_EQ(picks_behind, 0);
+
+    // Turned away from both (normal −z): neither can light a diffuse surface, the estimates are
+    // 0 and the two that reach the point share evenly; the one behind still gets nothing.
+    int turned_near = 0, turned_behind = 0;
+    for (int i = 0; i < n; ++i) {
+        LightSample s;
+        ASSERT_TRUE(
+            lights.sample({Vec3::Zero(), -Vec3::UnitZ()}, (i + 0.5) / n, Vec2(0.5, 0.5), &s));
+        turned_near += s.distance < 1000 && s.wi.z() > 0;
+        turned_behind += s.wi.z() < 0;
+    }
+    EXPECT_NEAR(turned_near / double(n), 0.5, 0.002);
+    EXPECT_EQ(turned_behind, 0);
 }
 
 TEST(Lights, ARectangleLightHidesNothingBehindIt) {
