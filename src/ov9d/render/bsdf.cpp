@@ -17,16 +17,41 @@ void basis(const Vec3& n, Vec3* t, Vec3* b) {
 
 }  // namespace
 
-Vec3 specular_normal(const Vec3& n, const Vec3& ng, const Vec3& wo) {
-    const Vec3 mirror = 2.0 * n.dot(wo) * n - wo;
+double bump_shadowing(const Vec3& n, const Vec3& n_lobe, const Vec3& wi) {
+    const double denominator = n_lobe.dot(wi) * n.dot(n_lobe);
+    if (!(denominator > 0)) return 0.0;
+    const double g = n.dot(wi) / denominator;
+    if (g >= 1.0) return 1.0;
+    if (g <= 0.0) return 0.0;
+    return g + g * g - g * g * g;  // C¹ at g = 1
+}
+
+Vec3 reflection_normal(const Vec3& n, const Vec3& ng, const Vec3& wo) {
     const double clearance = std::min(0.9 * ng.dot(wo), 0.01);
-    if (mirror.dot(ng) >= clearance) return n;
-    // The mirror direction raised to the clearance, its heading along the surface kept.
-    const Vec3 along = mirror - mirror.dot(ng) * ng;
+    // How far above the surface the mirror image of ωo about m leaves.
+    auto mirror_height = [&](const Vec3& m) { return 2.0 * m.dot(wo) * m.dot(ng) - wo.dot(ng); };
+    if (mirror_height(n) >= clearance) return n;
+    // m = sx·x + sz·ng, x the unit direction of n's part along the surface: n tilted towards ng
+    // in its own azimuth. With q = sz², mirror_height(m) = clearance squares to
+    // a·q² − c·q + (clearance + iz)²/4 = 0; squaring admits a root of the opposite sign, which
+    // the height itself rules out.
+    const Vec3 along = n - n.dot(ng) * ng;
     const double length = along.norm();
     if (!(length > 1e-12) || !(clearance > 0)) return ng;
-    const Vec3 raised = std::sqrt(1.0 - clearance * clearance) * (along / length) + clearance * ng;
-    return (wo + raised).normalized();
+    const Vec3 x = along / length;
+    const double ix = wo.dot(x), iz = wo.dot(ng);
+    const double a = ix * ix + iz * iz;
+    const double b = std::sqrt(std::max(0.0, ix * ix * (a - clearance * clearance)));
+    const double c = a + clearance * iz;
+    Vec3 closest = ng;  // the fallback: ng mirrors ωo at its own height, above the clearance
+    double closest_cos = -2.0;
+    for (const double q : {(c + b) / (2.0 * a), (c - b) / (2.0 * a)}) {
+        if (!(q > 0.0 && q <= 1.0)) continue;
+        const Vec3 m = std::sqrt(1.0 - q) * x + std::sqrt(q) * ng;
+        if (!(std::abs(mirror_height(m) - clearance) < 1e-9)) continue;
+        if (m.dot(n) > closest_cos) closest = m, closest_cos = m.dot(n);
+    }
+    return closest;
 }
 
 Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) : ng_(ng) {
@@ -34,8 +59,9 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
     n_ = n;
     if (ng_.dot(wo) < 0) ng_ = -ng_;
     if (n_.dot(ng_) < 0) n_ = -n_;
-    n_spec_ = specular_normal(n_, ng_, wo);
-    basis(n_spec_, &t_, &b_);
+    n_lobes_ = reflection_normal(n_, ng_, wo);
+    raised_ = n_lobes_ != n_;
+    basis(n_lobes_, &t_, &b_);
     wo_ = to_local(wo);
     if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // only when ωo lies in the geometric surface
     wo_.normalize();
@@ -50,7 +76,12 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
     alpha_ = roughness * roughness;
     lambda_wo_ = lambda(wo_);
     const double ws = luminance(specular_), wd = luminance(diffuse_) * M_PI;
-    p_specular_ = ws + wd > 0 ? std::clamp(ws / (ws + wd), 0.05, 0.95) : 0.5;
+    // A lobe that reflects nothing gets no samples (a Lambert-only or a metallic surface);
+    // otherwise each keeps at least 5%, for the directions the other's shape misses.
+    if (!(ws > 0) || !(wd > 0))
+        p_specular_ = ws > 0 ? 1.0 : wd > 0 ? 0.0 : 0.5;
+    else
+        p_specular_ = std::clamp(ws / (ws + wd), 0.05, 0.95);
 }
 
 double Bsdf::ggx_d(const Vec3& h) const {
@@ -77,12 +108,11 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
     // No test against the geometric surface here: light the shading normal faces but the facet
     // does not (a coarse mesh's terminator) reaches the point if the shadow ray, which starts on
     // the smooth surface, finds it unoccluded; a closed surface's other side occludes real leaks.
-    const double cos_diffuse = wi_world.dot(n_);
-    Rgb f = cos_diffuse > 0 ? Rgb(diffuse_ * float(cos_diffuse)) : Rgb::Zero();
     const Vec3 wi = to_local(wi_world);
-    if (wi.z() <= 0) return f;
+    if (wi.z() <= 0) return Rgb::Zero();
+    Rgb f = diffuse_ * float(wi.z() * (raised_ ? bump_shadowing(n_, n_lobes_, wi_world) : 1.0));
     Vec3 h = wo_ + wi;
-    if (h.squaredNorm() > 0) {
+    if (p_specular_ > 0 && h.squaredNorm() > 0) {
         h.normalize();
         const double g2 = 1.0 / (1.0 + lambda_wo_ + lambda(wi));
         const double spec = ggx_d(h) * g2 / (4.0 * wo_.z());  // × cos θi / cos θi
@@ -93,11 +123,12 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
 
 double Bsdf::pdf(const Vec3& wi_world) const {
     if (!same_side(wi_world)) return 0.0;
-    const double pdf_diffuse = std::max(0.0, wi_world.dot(n_)) / M_PI;
     const Vec3 wi = to_local(wi_world);
+    if (wi.z() <= 0) return 0.0;
+    const double pdf_diffuse = wi.z() / M_PI;
     double pdf_spec = 0.0;
     Vec3 h = wo_ + wi;
-    if (wi.z() > 0 && h.squaredNorm() > 0) {
+    if (p_specular_ > 0 && h.squaredNorm() > 0) {
         h.normalize();
         // Visible-normal sampling: D_wo(h) / (4 ωo·h) = G1(ωo) D(h) / (4 cos θo).
         pdf_spec = ggx_d(h) / ((1.0 + lambda_wo_) * 4.0 * wo_.z());
@@ -106,14 +137,9 @@ double Bsdf::pdf(const Vec3& wi_world) const {
 }
 
 Vec3 Bsdf::sample_cosine(const Vec2& u) const {
-    // Malley's method about the shading normal, in a frame of its own when the specular lobe
-    // turned away from it.
+    // Malley's method.
     const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
-    const Vec3 local(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
-    if (n_spec_ == n_) return to_world(local);
-    Vec3 t, b;
-    basis(n_, &t, &b);
-    return local.x() * t + local.y() * b + local.z() * n_;
+    return to_world({r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x()))});
 }
 
 bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {

@@ -13,6 +13,27 @@ Distribution1D::Distribution1D(std::vector<double> weights) : weights_(std::move
         cdf_[i + 1] = cdf_[i] + w;
     }
     total_ = cdf_.back();
+    // guide_[j]: the cell upper_bound picks for the target at the start of bucket j, so a
+    // target's cell is at most a few steps from its bucket's entry (the guide-table method).
+    if (total_ > 0) {
+        guide_.resize(weights_.size());
+        for (size_t j = 0; j < guide_.size(); ++j)
+            guide_[j] = cell_at(double(j) / double(guide_.size()) * total_, 0);
+    }
+}
+
+int Distribution1D::cell_at(double target, int start) const {
+    // The last i with cdf_[i] <= target (upper_bound's answer minus one), from any start: a
+    // few steps from a bucket's entry, a binary search where many cells share a bucket.
+    int i = start;
+    while (i > 0 && cdf_[size_t(i)] > target) --i;  // a start past the target (rounding)
+    for (int steps = 0; i + 1 < int(cdf_.size()) && cdf_[size_t(i) + 1] <= target; ++i) {
+        if (++steps == 8) {
+            return int(std::upper_bound(cdf_.begin() + i + 1, cdf_.end(), target) - cdf_.begin()) -
+                   1;
+        }
+    }
+    return i;
 }
 
 int Distribution1D::sample_discrete(double u, double* pmf_out, double* remapped) const {
@@ -20,8 +41,9 @@ int Distribution1D::sample_discrete(double u, double* pmf_out, double* remapped)
     int cell;
     if (total_ > 0) {
         const double target = u * total_;
-        cell = int(std::upper_bound(cdf_.begin(), cdf_.end(), target) - cdf_.begin()) - 1;
-        cell = std::clamp(cell, 0, n - 1);
+        const double u_bucket = u > 0 ? std::min(u, 1.0) : 0.0;  // NaN too
+        const int bucket = std::min(int(u_bucket * double(n)), n - 1);
+        cell = std::clamp(cell_at(target, guide_[size_t(bucket)]), 0, n - 1);
         while (cell > 0 && weights_[cell] == 0) --cell;  // never land on a zero cell
         while (cell < n - 1 && weights_[cell] == 0) ++cell;
     } else {

@@ -24,8 +24,11 @@ class Distribution1D {
     double pdf(double x) const;
 
   private:
+    int cell_at(double target, int start) const;
+
     std::vector<double> weights_;
     std::vector<double> cdf_;  // size n + 1
+    std::vector<int> guide_;   // size n where total_ > 0: a start cell per bucket of u
     double total_ = 0.0;
 };
 
