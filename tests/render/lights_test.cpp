@@ -34,7 +34,7 @@ struct FloorShot {
 FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<PointLight>& points,
                       int spp, const Mesh* emitter = nullptr,
                       const RigidTransform& cam_from_emitter = {},
-                      const Environment& environment = Environment()) {
+                      const Environment& environment = Environment(), float clamp_indirect = 0.0f) {
     EmbreeDevice device;
     Mesh floor = test::square_mesh(4000);
     floor.materials[0].specular_weight = 0.0f;  // Lambert only
@@ -55,6 +55,7 @@ FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<Poi
     RenderSettings settings;
     settings.spp = spp;
     settings.max_depth = 2;  // direct light only: the floor cannot see itself
+    settings.clamp_indirect = clamp_indirect;
     RgbImage img = render_rgb(scene, cam, lights, environment, Background{}, settings);
     return {img.linear[16 * 33 + 16], Vec3(0, 0, 1000)};
 }
@@ -199,6 +200,32 @@ TEST(Lights, ARectangleUnderASkyAddsItsFormFactorToTheSkys) {
     // The sky behind the light still reaches the floor: lights block nothing.
     const double expected = E / M_PI + 0.5;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
+}
+
+// The indirect clamp leaves direct light alone, whichever strategy finds it: light that the
+// floor's BSDF sample hits is as direct as its light sample. Each source here is bright enough
+// that every BSDF-found sample sums far above the limit of 10; clamping those (it did, taking
+// the vertex the light was hit at for the bounce count) left the rectangle's floor 8% dark.
+TEST(Lights, TheIndirectClampLeavesDirectLightAloneHoweverItIsFound) {
+    const float clamp = 10.0f;
+    RectLight bright = side_light();
+    bright.radiance = Rgb(200, 200, 200);
+    const double E = 100 * side_light_irradiance();
+    FloorShot rect = shoot_floor({bright}, {}, 256, nullptr, {}, Environment(), clamp);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(rect.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
+
+    Mesh panel = test::square_mesh(1.0);
+    panel.positions = {{100, -300, 0}, {500, -300, 0}, {500, 300, 0}, {100, 300, 0}};
+    panel.materials[0].emission = Eigen::Vector3f(200, 200, 200);
+    panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    FloorShot mesh =
+        shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)}, Environment(), clamp);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mesh.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
+
+    // A white floor under a uniform sky of radiance L returns L.
+    const Environment sky(Rgb(50, 50, 50));
+    FloorShot under_sky = shoot_floor({}, {}, 256, nullptr, {}, sky, clamp);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(under_sky.centre[c], 50.0, 0.02 * 50.0) << c;
 }
 
 TEST(Lights, ZeroPowerLightsGiveBlackNotNan) {

@@ -150,7 +150,7 @@ class PathTracer {
         if (depth == 0) return background(path.dir, x, y);
         const double w = bsdf_sampled_weight(
             path, lights_.pdf_environment({path.prev_p, path.prev_n}, path.dir));
-        return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth);
+        return clamped(path.beta.cwiseProduct(env_.radiance(path.dir)) * float(w), depth - 1);
     }
 
     Rgb rect_light_seen(const PathState& path, int depth, const RTCRayHit& rh) const {
@@ -158,7 +158,7 @@ class PathTracer {
         const Rgb Le = lights_.rect_radiance(rect, path.dir);
         const double w = bsdf_sampled_weight(
             path, lights_.pdf_rect(rect, {path.prev_p, path.prev_n}, path.dir, rh.ray.tfar));
-        return clamped(path.beta.cwiseProduct(Le) * float(w), depth);
+        return clamped(path.beta.cwiseProduct(Le) * float(w), depth - 1);
     }
 
     Rgb emission_seen(const PathState& path, int depth, int inst_id, const SurfaceHit& hit,
@@ -166,7 +166,7 @@ class PathTracer {
         const double w = bsdf_sampled_weight(
             path, lights_.pdf_emissive(inst_id, hit.prim, {path.prev_p, path.prev_n}, path.dir,
                                        hit.t, sp.ng));
-        return clamped(path.beta.cwiseProduct(sp.emission) * float(w), depth);
+        return clamped(path.beta.cwiseProduct(sp.emission) * float(w), depth - 1);
     }
 
     // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
@@ -238,9 +238,12 @@ class PathTracer {
         return true;
     }
 
-    // Cycles' "clamp indirect": a contribution of a path that has bounced (`bounces` ≥ 1) is
-    // scaled down so its channels sum to at most the limit. Biased, but it tames the fireflies
-    // of small bright lights seen through a bounce; 0 turns it off.
+    // Cycles' "clamp indirect": light that reaches a path's vertex after `bounces` ≥ 1 earlier
+    // surface interactions is scaled down so its channels sum to at most the limit. Biased, but
+    // it tames the fireflies of small bright lights seen through a bounce; 0 turns it off.
+    // `bounces` counts the vertices before the one the light arrives at, whichever strategy
+    // found it: a light that the first surface's BSDF sample hits (vertex 1) is that surface's
+    // direct light, as its light sample is, and neither is clamped (Cycles counts the same).
     Rgb clamped(const Rgb& contribution, int bounces) const {
         if (bounces == 0 || !(settings_.clamp_indirect > 0)) return contribution;
         const float sum = contribution.cwiseAbs().sum();
