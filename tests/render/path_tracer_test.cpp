@@ -51,6 +51,37 @@ FurnaceResult furnace(const Material& material, int spp) {
     return r;
 }
 
+// Inside a closed grey room that glows uniformly (emission e, Lambert albedo a) every point sends
+// e plus a times what arrives, so a path of at most N surface interactions sees
+// e (1 + a + … + a^(N−1)). Russian roulette ends most of those paths early and reweights the
+// rest; the mean must not move, with or without it.
+TEST(PathTracer, RussianRouletteKeepsAGlowingRoomsMultipleBouncesUnbiased) {
+    const double e = 0.2, a = 0.75;
+    const int max_depth = 10;
+    Mesh room = test::uv_sphere_mesh(500, 16, 32);
+    room.materials[0].base_color_factor = Eigen::Vector4f(float(a), float(a), float(a), 1);
+    room.materials[0].specular_weight = 0.0f;
+    room.materials[0].emission = Eigen::Vector3f::Constant(float(e));
+    EmbreeDevice device;
+    ShapeBvh shape(device, room);
+    FrameScene scene(device, {{&shape, {Mat3::Identity(), Vec3::Zero()}, true}});
+    const Environment env;
+    const LightSet lights(scene, {}, env);
+    const Camera cam = test::small_camera(32, 24);
+    const double expected = e * (1 - std::pow(a, max_depth)) / (1 - a);
+    for (const int rr_start_depth : {1, max_depth}) {  // Cycles' roulette, and none
+        RenderSettings settings;
+        settings.spp = 64;
+        settings.max_depth = max_depth;
+        settings.rr_start_depth = rr_start_depth;
+        const RgbImage img = render_rgb(scene, cam, lights, env, Background{}, settings);
+        double mean = 0;
+        for (const Rgb& c : img.linear) mean += c.mean();
+        mean /= double(img.linear.size());
+        EXPECT_NEAR(mean, expected, 0.015 * expected) << "roulette from vertex " << rr_start_depth;
+    }
+}
+
 TEST(PathTracer, WhiteFurnaceLambertAlbedoOneIsOneEverywhere) {
     Material white;
     white.base_color_factor = Eigen::Vector4f(1, 1, 1, 1);
