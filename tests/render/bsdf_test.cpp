@@ -1,4 +1,4 @@
-// The lobes' normal on a silhouette (reflection_normal) and what it does to them: a
+// The lobes' normals on a silhouette (specular_normal, reflection_normal) and what they do: a
 // smooth-shaded coarse mesh's shading normal can face away from the viewer there, and a lobe
 // turned about it would mirror the view into the surface.
 #include <gtest/gtest.h>
@@ -25,6 +25,24 @@ Vec3 unit(double x, double y, double z) {
 TEST(ReflectionNormal, AShadingNormalThatMirrorsAboveTheSurfaceIsKept) {
     const Vec3 ng = Vec3::UnitZ(), n = unit(0.2, 0, 1), wo = unit(0.3, 0.4, 1);
     EXPECT_EQ(reflection_normal(n, ng, wo), n);
+    EXPECT_EQ(specular_normal(n, ng, wo), n);
+}
+
+TEST(SpecularNormal, OnASilhouetteTheMirrorIsRaisedToTheClearanceKeepingItsHeading) {
+    const Vec3 ng = Vec3::UnitZ();
+    const Vec3 wo = unit(0.95, 0.2, 0.12);  // a grazing view
+    const Vec3 n = unit(-0.45, 0, 0.9);     // interpolated normal tilted away: n·ωo < 0
+    const Vec3 before = mirror(wo, n);
+    ASSERT_LT(before.dot(ng), 0);  // the shading normal would mirror the view into the surface
+    const Vec3 m = specular_normal(n, ng, wo);
+    EXPECT_NEAR(m.norm(), 1.0, 1e-12);
+    EXPECT_GT(m.dot(wo), 0);
+    const Vec3 after = mirror(wo, m);
+    EXPECT_NEAR(after.dot(ng), std::min(0.9 * ng.dot(wo), 0.01), 1e-12);
+    // Same heading along the surface as the mirror image it replaces.
+    const Vec2 heading_before = Vec2(before.x(), before.y()).normalized();
+    const Vec2 heading_after = Vec2(after.x(), after.y()).normalized();
+    EXPECT_NEAR(heading_before.dot(heading_after), 1.0, 1e-12);
 }
 
 TEST(ReflectionNormal, OnASilhouetteTheNormalTiltsTowardsTheFacetUntilTheMirrorClearsIt) {
@@ -54,6 +72,7 @@ TEST(ReflectionNormal, OnASilhouetteTheNormalTiltsTowardsTheFacetUntilTheMirrorC
 TEST(ReflectionNormal, AViewInTheGeometricSurfaceFallsBackToTheGeometricNormal) {
     const Vec3 ng = Vec3::UnitZ(), n = unit(-0.5, 0, 0.8), wo = unit(1, 0, 0);
     EXPECT_EQ(reflection_normal(n, ng, wo), ng);
+    EXPECT_EQ(specular_normal(n, ng, wo), ng);
 }
 
 // A glossy lobe seen on a silhouette: before the adjustment most of its samples left below

@@ -104,13 +104,13 @@ TEST_P(BsdfChi2, SampleFollowsPdf) {
 
 INSTANTIATE_TEST_SUITE_P(
     Lobes, BsdfChi2,
-    ::testing::Values(BsdfCase{"lambert", params(0, 1, 0), 30},
-                      BsdfCase{"rough dielectric", params(0, 0.5f), 60},
-                      BsdfCase{"glossy metal", params(1, 0.4f), 20},
-                      BsdfCase{"rough metal at grazing view", params(1, 1), 80},
-                      BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20},
-                      // n·ωo < 0: both lobes turn about reflection_normal.
-                      BsdfCase{"glossy plastic on a silhouette", params(0, 0.3f), 78, -25}),
+    ::testing::Values(
+        BsdfCase{"lambert", params(0, 1, 0), 30}, BsdfCase{"rough dielectric", params(0, 0.5f), 60},
+        BsdfCase{"glossy metal", params(1, 0.4f), 20},
+        BsdfCase{"rough metal at grazing view", params(1, 1), 80},
+        BsdfCase{"plastic, tilted shading normal", params(0, 0.6f), 45, 20},
+        // n·ωo < 0: the glossy lobe turns about specular_normal, Lambert about reflection_normal.
+        BsdfCase{"glossy plastic on a silhouette", params(0, 0.3f), 78, -25}),
     // Test names from the case names ("rough_dielectric"), not the struct's bytes.
     [](const ::testing::TestParamInfo<BsdfCase>& info) {
         std::string name;

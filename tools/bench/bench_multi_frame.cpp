@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_timing.h"
+#include "cycles_runner.h"
 #include "cycles_scene_export.h"
 #include "ov9d/generate/capture_camera.h"
 #include "ov9d/generate/object_library.h"
@@ -67,6 +68,9 @@ void build_scene(const Options& opt, BenchScene* s) {
     std::vector<const LoadedObject*> slots;
     for (int index : s->draw.objects) slots.push_back(s->library->get(index));
     s->settling = settle_scene(s->recipe, s->recipe.seed, opt.scene, s->draw, slots);
+    if (opt.cmp.lambert)  // the room and the ceiling panel have no specular lobe already
+        for (PlacedObject& o : s->settling.objects)
+            for (Material& m : o.materials) m.specular_weight = 0;
     s->room = room_mesh(s->recipe.room, room_texture(s->draw.room_texture, {}));
     s->ceiling = ceiling_light_mesh(s->recipe.lights.ceiling, s->draw.ceiling.radiance());
     s->settled.emplace(s->device, s->recipe, s->draw, s->settling.objects,
@@ -76,9 +80,10 @@ void build_scene(const Options& opt, BenchScene* s) {
         opt.width);
 }
 
-Ov9dRun render_ov9d(const BenchScene& s, int spp, std::uint64_t seed) {
+Ov9dRun render_ov9d(const Options& opt, const BenchScene& s, int spp, std::uint64_t seed) {
     RenderSettings settings;
     settings.spp = spp;
+    settings.filter = cycles_matched_filter(opt.cmp.filter, "--filter");
     settings.max_depth = s.recipe.max_depth;
     settings.clamp_indirect = float(s.recipe.clamp_indirect);
     settings.seed = seed;
@@ -113,11 +118,12 @@ int run(const Options& opt) {
     build_scene(opt, &s);
     std::printf(
         "# bench_multi_frame (%s scene %d: %zu objects settled, %d×%d, %d threads, max_depth %d, "
-        "clamp indirect %g, box filter 1 px)\n",
+        "clamp indirect %g, pixel filter %s%s)\n",
         opt.recipe.c_str(), opt.scene, s.settling.objects.size(), s.camera.width, s.camera.height,
-        opt.threads, s.recipe.max_depth, s.recipe.clamp_indirect);
+        opt.threads, s.recipe.max_depth, s.recipe.clamp_indirect, opt.cmp.filter.c_str(),
+        opt.cmp.lambert ? ", Lambert surfaces on both" : "");
     const int status = compare_with_cycles(
-        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(s, spp, seed); },
+        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(opt, s, spp, seed); },
         [&] { return export_for_blender(opt, s); });
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others.percent());

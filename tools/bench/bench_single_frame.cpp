@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_timing.h"
+#include "cycles_runner.h"
 #include "cycles_scene_export.h"
 #include "ov9d/core/error.h"
 #include "ov9d/generate/single_frame.h"
@@ -65,6 +66,8 @@ void build_frame(const Options& opt, BenchFrame* f) {
         throw Error(opt.objects, "has no object " + (opt.object.empty() ? "at all" : opt.object));
     f->name = entry->name;
     f->model = load_model(entry->mesh_path, entry->unit_request());
+    if (opt.cmp.lambert)
+        for (Material& m : f->model.mesh.materials) m.specular_weight = 0;  // no specular lobe
     f->shape.emplace(f->device, f->model.mesh);
     f->frame.emplace(f->device, f->recipe, f->model.info, *f->shape, object_key(entry->name),
                      opt.view, RecipeAssets{});
@@ -73,10 +76,11 @@ void build_frame(const Options& opt, BenchFrame* f) {
     f->camera = scaled_to_width(f->frame->camera(), opt.width);
 }
 
-Ov9dRun render_ov9d(const BenchFrame& f, int spp, std::uint64_t seed) {
+Ov9dRun render_ov9d(const Options& opt, const BenchFrame& f, int spp, std::uint64_t seed) {
     RenderSettings settings = f.frame->settings();
     settings.spp = spp;
     settings.seed = seed;
+    settings.filter = cycles_matched_filter(opt.cmp.filter, "--filter");
     const FrameImages images = render_frame(f.device, f.frame->setup(), f.camera, settings);
     return {images.timings.rgb_s, to_srgb8(images.rgb_linear)};
 }
@@ -106,11 +110,12 @@ int run(const Options& opt) {
     build_frame(opt, &f);
     std::printf(
         "# bench_single_frame (%s: %s, view %d, %zu area lights, %d×%d, %d threads, max_depth "
-        "%d, clamp indirect %g, box filter 1 px)\n",
+        "%d, clamp indirect %g, pixel filter %s%s)\n",
         opt.recipe.c_str(), f.name.c_str(), opt.view, f.frame->setup().rect_lights.size(),
-        f.camera.width, f.camera.height, opt.threads, f.recipe.max_depth, f.recipe.clamp_indirect);
+        f.camera.width, f.camera.height, opt.threads, f.recipe.max_depth, f.recipe.clamp_indirect,
+        opt.cmp.filter.c_str(), opt.cmp.lambert ? ", Lambert surfaces on both" : "");
     const int status = compare_with_cycles(
-        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(f, spp, seed); },
+        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(opt, f, spp, seed); },
         [&] { return export_for_blender(opt, f); });
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others.percent());

@@ -1,11 +1,12 @@
 # Anchor: Blender Cycles on one recipe frame that bench_multi_frame or bench_single_frame exported
 # (its surfaces with the materials they render with, the point light and area lights, the
 # constant world and what the camera sees instead of it, the camera), at a fixed sample count,
-# CPU, 2 threads, no denoiser, no adaptive sampling, a 1-pixel box filter (ov9d's), textures
-# filtered in linear values (cycles_shared.py); with --ov9d-material,
-# ov9d's surface model instead of the Principled BSDF (cycles_frame.py says which), lights invisible to the camera.
+# CPU, 2 threads, no denoiser, no adaptive sampling, a 1-pixel box filter (ov9d's) or with
+# --filter bh1.5 Blackman-Harris, textures filtered in linear values (cycles_shared.py); with
+# --ov9d-material, ov9d's surface model instead of the Principled BSDF (cycles_frame.py says
+# which); with --lambert, a Diffuse BSDF; lights invisible to the camera.
 # Usage: blender -b --factory-startup --python cycles_multi.py -- SCENE.json OUTDIR SPP
-#        [--standard] [--seed N] [--ov9d-material]
+#        [--standard] [--seed N] [--filter box1|bh1.5] [--lambert | --ov9d-material]
 # The argument list is cycles_frame.py's, so the same runner drives both. Prints
 # `CYCLES_BENCH setup_s=… render_s=… spp=…` and writes OUTDIR/cycles.png.
 import bpy, json, os, sys, time, mathutils
@@ -14,6 +15,9 @@ argv = sys.argv[sys.argv.index("--") + 1:]
 scene_file, outdir, spp = argv[0], argv[1], int(argv[2])
 standard_view = "--standard" in argv[3:]
 seed = int(argv[argv.index("--seed") + 1]) if "--seed" in argv[3:] else 0
+pixel_filter = argv[argv.index("--filter") + 1] if "--filter" in argv[3:] else "box1"
+if pixel_filter not in ("box1", "bh1.5"):
+    sys.exit("cycles_multi.py: --filter must be box1 or bh1.5, not " + pixel_filter)
 t0 = time.time()
 with open(scene_file) as f:
     spec = json.load(f)
@@ -63,6 +67,8 @@ import cycles_shared
 cycles_shared.linear_float_textures()
 if "--ov9d-material" in argv[3:]:
     cycles_shared.replace_principled(cycles_shared.ov9d_surface)
+elif "--lambert" in argv[3:]:
+    cycles_shared.replace_principled(cycles_shared.lambert_surface)
 
 
 def hidden_from_camera(obj):
@@ -138,8 +144,12 @@ scene.cycles.use_adaptive_sampling = False
 scene.cycles.use_denoising = False
 scene.cycles.max_bounces = spec["max_bounces"]
 scene.cycles.sample_clamp_indirect = spec["clamp_indirect"]
-scene.cycles.pixel_filter_type = "BOX"
-scene.cycles.filter_width = 1.0
+if pixel_filter == "box1":
+    scene.cycles.pixel_filter_type = "BOX"
+    scene.cycles.filter_width = 1.0
+else:  # Cycles doubles this width for Blackman-Harris: a 3-pixel window, ov9d's bh1.5
+    scene.cycles.pixel_filter_type = "BLACKMAN_HARRIS"
+    scene.cycles.filter_width = 1.5
 scene.render.threads_mode = "FIXED"
 scene.render.threads = 2
 if standard_view:

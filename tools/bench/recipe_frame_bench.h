@@ -1,8 +1,10 @@
 // One recipe frame, ov9d's path tracer against Blender Cycles at equal RMSE (bench_multi_frame,
-// bench_single_frame): each renderer against its own high-sample reference in 8-bit sRGB, ov9d's
-// RGB time to reach the RMSE Cycles reaches at each of its sample counts, and the two references
-// side by side with their difference. The frame itself is the caller's: how ov9d renders it and
-// how it is written for cycles_multi.py.
+// bench_single_frame): each renderer against its own high-sample reference in 8-bit sRGB and
+// against the common one (the float mean of the two), ov9d's RGB time to reach the RMSE Cycles
+// reaches at each of its sample counts, and the two references side by side with their
+// difference. The common reference means something only where the references agree to within
+// their noise: with --lambert (the one surface model the two renderers share) they can. The
+// frame itself is the caller's: how ov9d renders it and how it is written for cycles_multi.py.
 #pragma once
 
 #include <cstdint>
@@ -31,13 +33,17 @@ struct RecipeFrameComparison {
     std::string script = OV9D_SOURCE_DIR "/tools/bench/cycles_multi.py";
     bool no_cycles = false;
     bool cycles_ov9d_material = false;  // cycles_multi.py --ov9d-material
+    bool lambert = false;               // both renderers Lambert (cycles_multi.py --lambert)
+    std::string filter = "box1";        // matched pixel filter: box1 or bh1.5 (cycles_runner.h)
 };
 
 // `camera` at `width` pixels across, its intrinsics scaled with it (a short run of a recipe frame).
 Camera scaled_to_width(const Camera& camera, int width);
 
 // The comparison's command-line options (--spp, --ref-spp, --cycles-ref-spp, --out, --blender,
-// --no-cycles, --cycles-ov9d-material), shared by the recipe-frame benches.
+// --no-cycles, --cycles-ov9d-material, --lambert, --filter), shared by the recipe-frame benches.
+// A caller renders ov9d with cycles_matched_filter(c.filter) and, with c.lambert, every surface
+// without its specular lobe.
 void add_comparison_options(CLI::App& app, RecipeFrameComparison* c);
 
 // Prints the sweep and the equal-quality table; `render_ov9d(spp, seed)` renders the frame,

@@ -26,6 +26,18 @@ double bump_shadowing(const Vec3& n, const Vec3& n_lobe, const Vec3& wi) {
     return g + g * g - g * g * g;  // C¹ at g = 1
 }
 
+Vec3 specular_normal(const Vec3& n, const Vec3& ng, const Vec3& wo) {
+    const Vec3 mirror = 2.0 * n.dot(wo) * n - wo;
+    const double clearance = std::min(0.9 * ng.dot(wo), 0.01);
+    if (mirror.dot(ng) >= clearance) return n;
+    // The mirror direction raised to the clearance, its heading along the surface kept.
+    const Vec3 along = mirror - mirror.dot(ng) * ng;
+    const double length = along.norm();
+    if (!(length > 1e-12) || !(clearance > 0)) return ng;
+    const Vec3 raised = std::sqrt(1.0 - clearance * clearance) * (along / length) + clearance * ng;
+    return (wo + raised).normalized();
+}
+
 Vec3 reflection_normal(const Vec3& n, const Vec3& ng, const Vec3& wo) {
     const double clearance = std::min(0.9 * ng.dot(wo), 0.01);
     // How far above the surface the mirror image of ωo about m leaves.
@@ -59,9 +71,10 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
     n_ = n;
     if (ng_.dot(wo) < 0) ng_ = -ng_;
     if (n_.dot(ng_) < 0) n_ = -n_;
-    n_lobes_ = reflection_normal(n_, ng_, wo);
-    raised_ = n_lobes_ != n_;
-    basis(n_lobes_, &t_, &b_);
+    n_diffuse_ = reflection_normal(n_, ng_, wo);
+    raised_ = n_diffuse_ != n_;
+    n_spec_ = specular_normal(n_, ng_, wo);
+    basis(n_spec_, &t_, &b_);
     wo_ = to_local(wo);
     if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // only when ωo lies in the geometric surface
     wo_.normalize();
@@ -108,9 +121,13 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
     // No test against the geometric surface here: light the shading normal faces but the facet
     // does not (a coarse mesh's terminator) reaches the point if the shadow ray, which starts on
     // the smooth surface, finds it unoccluded; a closed surface's other side occludes real leaks.
+    const double cos_diffuse = wi_world.dot(n_diffuse_);
+    Rgb f = cos_diffuse > 0
+                ? Rgb(diffuse_ * float(cos_diffuse *
+                                       (raised_ ? bump_shadowing(n_, n_diffuse_, wi_world) : 1.0)))
+                : Rgb::Zero();
     const Vec3 wi = to_local(wi_world);
-    if (wi.z() <= 0) return Rgb::Zero();
-    Rgb f = diffuse_ * float(wi.z() * (raised_ ? bump_shadowing(n_, n_lobes_, wi_world) : 1.0));
+    if (wi.z() <= 0) return f;
     Vec3 h = wo_ + wi;
     if (p_specular_ > 0 && h.squaredNorm() > 0) {
         h.normalize();
@@ -123,12 +140,11 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
 
 double Bsdf::pdf(const Vec3& wi_world) const {
     if (!same_side(wi_world)) return 0.0;
+    const double pdf_diffuse = std::max(0.0, wi_world.dot(n_diffuse_)) / M_PI;
     const Vec3 wi = to_local(wi_world);
-    if (wi.z() <= 0) return 0.0;
-    const double pdf_diffuse = wi.z() / M_PI;
     double pdf_spec = 0.0;
     Vec3 h = wo_ + wi;
-    if (p_specular_ > 0 && h.squaredNorm() > 0) {
+    if (p_specular_ > 0 && wi.z() > 0 && h.squaredNorm() > 0) {
         h.normalize();
         // Visible-normal sampling: D_wo(h) / (4 ωo·h) = G1(ωo) D(h) / (4 cos θo).
         pdf_spec = ggx_d(h) / ((1.0 + lambda_wo_) * 4.0 * wo_.z());
@@ -137,9 +153,14 @@ double Bsdf::pdf(const Vec3& wi_world) const {
 }
 
 Vec3 Bsdf::sample_cosine(const Vec2& u) const {
-    // Malley's method.
+    // Malley's method about the diffuse lobe's normal, in a frame of its own when the specular
+    // lobe's turned away from it.
     const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
-    return to_world({r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x()))});
+    const Vec3 local(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
+    if (n_spec_ == n_diffuse_) return to_world(local);
+    Vec3 t, b;
+    basis(n_diffuse_, &t, &b);
+    return local.x() * t + local.y() * b + local.z() * n_diffuse_;
 }
 
 bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {

@@ -44,7 +44,6 @@ struct PathState {
     double prev_pdf = 0.0;    // solid-angle pdf of the BSDF sample that led here; 0 at the camera
     Vec3 prev_p = Vec3::Zero();
     Vec3 prev_n = Vec3::Zero();  // the shading normal there, on the viewer's side
-    double u_rr = 1.0;           // the roulette's number for the vertex this segment reaches
 };
 
 class PathTracer {
@@ -110,10 +109,6 @@ class PathTracer {
             const ShadingPoint sp = shade(*inst.shape, hit, inst.cam_from_model, inst.materials);
             if (sp.emission.maxCoeff() > 0) L += emission_seen(path, depth, inst_id, hit, sp);
             if (depth + 1 >= settings_.max_depth) break;
-            // What the segment found counts above whatever the roulette says: it is the previous
-            // vertex's light. The roulette decides whether this vertex is shaded at all.
-            if (depth >= settings_.rr_start_depth && !survives_roulette(path.u_rr, &path.beta))
-                break;
 
             const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);
             L += clamped(
@@ -230,18 +225,16 @@ class PathTracer {
         path->prev_n = bsdf.normal();
         path->org = offset_origin(sp.p, sp.ng, bs.wi);
         path->dir = bs.wi;
-        path->u_rr = u_rr;
+        if (depth + 1 >= settings_.rr_start_depth && !survives_roulette(u_rr, &path->beta))
+            return false;
         return path->beta.allFinite() && path->beta.maxCoeff() > 0;
     }
 
-    // Cycles' roulette: a path goes on with probability min(1, √max(beta)) (the square root, as
-    // Cycles says, roughly follows the display's response, so dim paths live a little longer
-    // than max(beta) would let them), and survivors are reweighted.
+    // Ends dim paths with probability 1 − max(beta) (at most 0.95), and reweights survivors.
     static bool survives_roulette(double u_rr, Rgb* beta) {
-        const float p = std::min(1.0f, std::sqrt(std::max(0.0f, beta->maxCoeff())));
-        if (p >= 1.0f) return true;
-        if (!(u_rr < p)) return false;
-        *beta /= p;
+        const float q = std::max(0.05f, 1.0f - beta->maxCoeff());
+        if (u_rr < q) return false;
+        *beta /= (1.0f - q);
         return true;
     }
 

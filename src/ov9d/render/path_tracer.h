@@ -20,10 +20,8 @@ namespace ov9d {
 
 struct RenderSettings {
     int spp = 64;
-    int max_depth = 8;  // surface interactions per path
-    // Russian roulette at every vertex from this one on (0: the camera's); 1, the first bounce's,
-    // as Cycles with its default of no minimum light bounces.
-    int rr_start_depth = 1;
+    int max_depth = 8;       // surface interactions per path
+    int rr_start_depth = 3;  // Russian roulette from this bounce on
     std::uint64_t seed = 0;
     std::uint64_t frame_key = 0;  // distinguishes frames that share a seed
     float clamp_indirect = 0;     // > 0: Cycles' "Clamp Indirect" (its default is 10); 0 = off
