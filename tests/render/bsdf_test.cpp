@@ -50,8 +50,8 @@ TEST(ReflectionNormal, OnASilhouetteTheNormalTiltsTowardsTheFacetUntilTheMirrorC
     const Vec3 wo = unit(0.95, 0.2, 0.12);  // a grazing view
     const Vec3 n = unit(-0.45, 0, 0.9);     // interpolated normal tilted away: n·ωo < 0
     ASSERT_LT(n.dot(wo), 0);
-    ASSERT_LT(mirror(wo, n).dot(ng),
-              0);  // the shading normal would mirror the view into the surface
+    // The shading normal would mirror the view into the surface.
+    ASSERT_LT(mirror(wo, n).dot(ng), 0);
 
     const Vec3 m = reflection_normal(n, ng, wo);
     EXPECT_NEAR(m.norm(), 1.0, 1e-12);
@@ -135,7 +135,7 @@ TEST(BumpShadowing, FallsSmoothlyFromFullLightToNoneAsTheTrueNormalTurnsAway) {
 // (n·ωo = −0.32); the lobe turns about the raised normal, which it sees from the front, as
 // Cycles 3.x's diffuse closure does. Its directions stay above the facet and weigh f · cos about
 // that normal.
-TEST(Bsdf, ADiffuseLobeOnASilhouetteTurnsWithTheGlossyOne) {
+TEST(Bsdf, ADiffuseLobeOnASilhouetteTurnsToFaceTheViewer) {
     BsdfParams p;
     p.base_color = Rgb(0.5f, 0.5f, 0.5f);
     p.specular_weight = 0;  // Lambert alone
@@ -163,6 +163,26 @@ TEST(Bsdf, ADiffuseLobeOnASilhouetteTurnsWithTheGlossyOne) {
                     1e-6);
     }
     EXPECT_GT(accepted, 0.9 * n_samples);
+}
+
+// A surface without a specular lobe sends every BSDF sample to its Lambert lobe: cosine
+// sampling, so each sample's weight is the albedo exactly. (A 5% floor on the lobe choice once
+// sent some to the empty GGX lobe, and the mixed density pulled every weight off the albedo.)
+TEST(Bsdf, ALobeThatReflectsNothingTakesNoSamples) {
+    BsdfParams p;
+    p.base_color = Rgb(0.6f, 0.3f, 0.2f);
+    p.specular_weight = 0;
+    const Vec3 ng = Vec3::UnitZ(), n = unit(0.1, 0, 1), wo = unit(0.3, 0.2, 1);
+    const Bsdf bsdf(p, n, ng, wo);
+    std::mt19937_64 engine(3);
+    auto u = [&] { return double(engine() >> 11) * 0x1.0p-53; };
+    for (int i = 0; i < 2000; ++i) {
+        BsdfSample s;
+        const double u_lobe = u(), u1 = u(), u2 = u();
+        if (!bsdf.sample(u_lobe, Vec2(u1, u2), &s)) continue;  // below the facet
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(s.weight[c], p.base_color[c], 1e-5) << i;
+        ASSERT_NEAR(s.pdf, s.wi.dot(bsdf.normal()) / M_PI, 1e-9);
+    }
 }
 
 }  // namespace

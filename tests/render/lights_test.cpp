@@ -79,6 +79,16 @@ double side_light_irradiance() {
     return 2 * corner_irradiance(L, 500, 300, h) - 2 * corner_irradiance(L, 100, 300, h);
 }
 
+// The same rectangle as an emissive mesh (two triangles) of radiance L, for an instance at
+// (0, 0, 700).
+Mesh side_panel(float L) {
+    Mesh panel = test::square_mesh(1.0);
+    panel.positions = {{100, -300, 0}, {500, -300, 0}, {500, 300, 0}, {100, 300, 0}};
+    panel.materials[0].emission = Eigen::Vector3f(L, L, L);
+    panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    return panel;
+}
+
 TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
     FloorShot shot = shoot_floor({side_light()}, {}, 256);
     const double E = side_light_irradiance();
@@ -87,11 +97,7 @@ TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
 }
 
 TEST(Lights, EmissiveMeshIrradianceIsTheFormFactorToo) {
-    // The same 400 × 600 mm emitter as above, as an emissive mesh instance (two triangles).
-    Mesh panel = test::square_mesh(1.0);
-    panel.positions = {{100, -300, 0}, {500, -300, 0}, {500, 300, 0}, {100, 300, 0}};
-    panel.materials[0].emission = Eigen::Vector3f(2, 2, 2);
-    panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    const Mesh panel = side_panel(2.0f);  // the emitter above, as an emissive mesh instance
     FloorShot shot = shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)});
     const double E = side_light_irradiance();
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
@@ -214,10 +220,7 @@ TEST(Lights, TheIndirectClampLeavesDirectLightAloneHoweverItIsFound) {
     FloorShot rect = shoot_floor({bright}, {}, 256, nullptr, {}, Environment(), clamp);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(rect.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
 
-    Mesh panel = test::square_mesh(1.0);
-    panel.positions = {{100, -300, 0}, {500, -300, 0}, {500, 300, 0}, {100, 300, 0}};
-    panel.materials[0].emission = Eigen::Vector3f(200, 200, 200);
-    panel.materials[0].base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    const Mesh panel = side_panel(200.0f);
     FloorShot mesh =
         shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)}, Environment(), clamp);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mesh.centre[c], E / M_PI, 0.02 * E / M_PI) << c;

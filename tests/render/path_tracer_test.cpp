@@ -69,8 +69,8 @@ TEST(PathTracer, RussianRouletteKeepsAGlowingRoomsMultipleBouncesUnbiased) {
     const LightSet lights(scene, {}, env);
     const Camera cam = test::small_camera(32, 24);
     const double expected = e * (1 - std::pow(a, max_depth)) / (1 - a);
-    for (const int rr_start_depth :
-         {1, 3, max_depth}) {  // from the first bounce, the default, none
+    // Roulette from the first bounce, from the default vertex, and none.
+    for (const int rr_start_depth : {1, 3, max_depth}) {
         RenderSettings settings;
         settings.spp = 64;
         settings.max_depth = max_depth;
