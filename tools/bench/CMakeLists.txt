@@ -8,7 +8,7 @@ endif()
 add_library(ov9d_bench_common STATIC
   bench_timing.cpp cycles_frame_scene.cpp ray_ceiling.cpp flat_scene.cpp srgb8_image.cpp
   cycles_runner.cpp cycles_scene_export.cpp blender_process.cpp equal_quality.cpp synthetic_mesh.cpp
-  recipe_frame_bench.cpp)
+  recipe_frame_bench.cpp adaptive_comparison.cpp)
 target_link_libraries(ov9d_bench_common PUBLIC ov9d_lib CLI11::CLI11)
 target_compile_definitions(ov9d_bench_common PUBLIC OV9D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -28,6 +28,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "adaptive_comparison.h"
 #include "bench_timing.h"
 #include "cycles_frame_scene.h"
 #include "cycles_runner.h"
@@ -36,7 +37,6 @@
 #include "ov9d/generate/dataset_session.h"
 #include "ov9d/io/dataset_writer.h"
 #include "ov9d/io/rgb_image.h"
-#include "ov9d/render/adaptive_sampling.h"
 #include "ov9d/render/embree_device.h"
 #include "ov9d/render/environment.h"
 #include "ov9d/render/frame_render.h"
@@ -66,14 +66,8 @@ struct Options {
     // Matched pixel filters, each run on both renderers: box1 (1-pixel box) and bh1.5
     // (Cycles' Blackman–Harris at filter_width 1.5: a 3-pixel window).
     std::vector<std::string> filters{"box1", "bh1.5"};
-    // Adaptive sampling on both: ov9d's noise thresholds swept (at most adaptive_max_spp per
-    // pixel, checks from adaptive_min_spp), against Cycles at BlenderProc's threshold 0.01 with
-    // each of cycles_adaptive_max as its most samples (BOP's recipes cap at 50).
-    std::vector<double> adaptive{0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
-    int adaptive_max_spp = 1024, adaptive_min_spp = 16;
-    double cycles_threshold = 0.01;
-    std::vector<int> cycles_adaptive_max{50, 1024};
-    bool no_adaptive = false;
+    // Adaptive sampling on both (adaptive_comparison.h).
+    AdaptiveComparison adaptive;
     // Both renderers with a plain Lambert surface (the mesh's texture, no specular lobe): the
     // one material whose model is the same in both (Cycles' Diffuse BSDF at roughness 0), so
     // their references can agree within noise.
@@ -82,19 +76,6 @@ struct Options {
     // the mesh's own material on both, in one model, so the references can agree.
     bool cycles_ov9d_material = false;
 };
-
-// Samples per pixel over the pixels that took any (the object's neighbourhood: the rest of the
-// frame is the constant world, known without sampling).
-double mean_traced_spp(const RgbImage& img) {
-    double sum = 0;
-    int traced = 0;
-    for (int n : img.samples_per_pixel)
-        if (n > 0) {
-            sum += n;
-            ++traced;
-        }
-    return traced > 0 ? sum / traced : 0.0;
-}
 
 struct FrameTimes {
     double gt = 0, rgb = 0, write = 0;
@@ -115,12 +96,12 @@ class Ov9dFrame {
     }
 
     // One full frame; the median of `runs` of each stage (a new im_id each run, as a dataset).
-    // With `adaptive` on, `spp` is the most a pixel takes, and `mean_spp` (if given) receives
-    // the samples per traced pixel the first run took on average.
+    // With `adaptive` on, `spp` is the most a pixel takes, and `samples` (if given) receives
+    // the first run's samples per pixel.
     FrameTimes measure(int spp, int runs, Srgb8Image* image, std::uint64_t seed = 0,
                        const PixelFilter& filter = PixelFilter(),
                        const AdaptiveSampling& adaptive = AdaptiveSampling(),
-                       double* mean_spp = nullptr, std::vector<int>* samples = nullptr) {
+                       std::vector<int>* samples = nullptr) {
         std::vector<double> gt, rgb, write;
         for (int r = 0; r < runs; ++r) {
             FrameSetup setup;
@@ -135,7 +116,6 @@ class Ov9dFrame {
             s.filter = filter;
             s.adaptive = adaptive;
             const FrameImages images = render_frame(device_, setup, camera_, s);
-            if (r == 0 && mean_spp) *mean_spp = mean_traced_spp(images.rgb_linear);
             if (r == 0 && samples) *samples = images.rgb_linear.samples_per_pixel;
             const auto t0 = Clock::now();
             const DepthImage depth =
@@ -174,32 +154,6 @@ class Ov9dFrame {
     int next_im_ = 0;
 };
 
-// The render and, to its right, its samples per pixel on a log scale: black where none were
-// taken, then dark blue (1) through red to white (max_spp).
-Rgb8Image render_beside_samples(const Srgb8Image& render, const std::vector<int>& samples,
-                                int max_spp) {
-    const int W = render.width, H = render.height;
-    Rgb8Image out;
-    out.width = 2 * W;
-    out.height = H;
-    out.channels = 3;
-    out.pixels.assign(size_t(out.width) * H * 3, 0);
-    const double top = std::log2(double(std::max(2, max_spp)));
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            const size_t p = size_t(y) * W + x;
-            for (int c = 0; c < 3; ++c) out.at(x, y, c) = render.rgb[3 * p + c];
-            if (samples[p] <= 0) continue;
-            const double t = std::clamp(std::log2(double(samples[p])) / top, 0.0, 1.0);
-            const double rgb[3] = {std::clamp(2.0 * t, 0.0, 1.0),
-                                   std::clamp(2.0 * t - 1.0, 0.0, 1.0),
-                                   t < 0.5 ? 0.5 - t : 2.0 * t - 1.0};
-            for (int c = 0; c < 3; ++c)
-                out.at(W + x, y, c) = std::uint8_t(std::lround(255.0 * (0.15 + 0.85 * rgb[c])));
-        }
-    return out;
-}
-
 struct Sweeps {
     std::vector<SweepPoint> ov9d_own, ov9d_common;  // RMSE against its own / the common reference
     std::vector<CyclesRun> cycles;
@@ -234,10 +188,6 @@ References render_references(const Options& opt, const CyclesSetup& setup, const
         picture.c_str());
     return refs;
 }
-
-void adaptive_equal_quality(const Options& opt, const std::string& filter, const PixelFilter& pf,
-                            const CyclesSetup& fixed_setup, const References& refs,
-                            Ov9dFrame* ov9d);
 
 // Both renderers at `filter`: their references, how far apart those are, the sweep, and the
 // equal-quality table against each renderer's own reference and against the common one; then
@@ -305,75 +255,16 @@ void equal_quality_at(const Options& opt, const std::string& filter, Ov9dFrame* 
                                                      {"ratio_sampling_s", fmt(by_sampling, 4)}});
         }
     eq.print();
-    if (!opt.no_adaptive) adaptive_equal_quality(opt, filter, pf, setup, refs, ov9d);
-}
-
-// Adaptive sampling on both renderers, against the same references: ov9d's sweep of thresholds
-// gives (time, RMSE) points, and for each Cycles run at its threshold ov9d's time to the same
-// RMSE is read off that sweep as for fixed sample counts.
-void adaptive_equal_quality(const Options& opt, const std::string& filter, const PixelFilter& pf,
-                            const CyclesSetup& fixed_setup, const References& refs,
-                            Ov9dFrame* ov9d) {
-    std::vector<double> thresholds = opt.adaptive;
-    std::sort(thresholds.begin(), thresholds.end(), std::greater<>());  // ascending time
-    std::vector<SweepPoint> own, common;
-    Table table(
-        {"ov9d threshold", "mean spp (traced px)", "ov9d frame s", "RMSE own", "RMSE common"});
-    for (size_t i = 0; i < thresholds.size(); ++i) {
-        AdaptiveSampling a;
-        a.noise_threshold = thresholds[i];
-        a.min_spp = opt.adaptive_min_spp;
-        Srgb8Image img;
-        double mean_spp = 0;
-        std::vector<int> samples;
-        const FrameTimes t =
-            ov9d->measure(opt.adaptive_max_spp, 2, &img, 0, pf, a, &mean_spp, &samples);
-        const std::string picture =
-            opt.out_dir + "/adaptive_" + filter + "_threshold" + fmt(thresholds[i]) + ".png";
-        write_rgb_image(picture, render_beside_samples(img, samples, opt.adaptive_max_spp));
-        // The sweep's order stands in for spp: seconds_to_reach brackets by it.
-        own.push_back({int(i), t.total(), rmse_levels(img, refs.ov9d)});
-        common.push_back({int(i), t.total(), rmse_levels(img, refs.common)});
-        table.add({fmt(thresholds[i]), fmt(mean_spp), fmt(t.total()), fmt(own.back().rmse),
-                   fmt(common.back().rmse)});
-    }
-    std::printf("\nAdaptive sampling, ov9d (at most %d spp, checks from %d):\n",
-                opt.adaptive_max_spp, opt.adaptive_min_spp);
-    table.print();
-    std::printf(
-        "pictures (the render, and beside it the samples per pixel from 1 dark blue to %d "
-        "white on a log scale): %s/adaptive_%s_threshold*.png\n",
-        opt.adaptive_max_spp, opt.out_dir.c_str(), filter.c_str());
-
-    CyclesSetup setup = fixed_setup;
-    setup.adaptive_threshold = opt.cycles_threshold;
-    Table eq({"Cycles threshold / max spp", "reference", "RMSE", "Cycles sampling s",
-              "ov9d full frame s", "ratio (sampling)"});
-    for (const int max_spp : opt.cycles_adaptive_max) {
-        const CyclesRun c = run_cycles(setup, max_spp, 0);
-        for (const bool use_own : {true, false}) {
-            const double target =
-                use_own ? rmse_levels(c.image, refs.cycles) : rmse_levels(c.image, refs.common);
-            const double t = seconds_to_reach(use_own ? own : common, target);
-            const bool ok = std::isfinite(t);
-            eq.add({fmt(opt.cycles_threshold) + " / " + std::to_string(max_spp),
-                    use_own ? "own" : "common", fmt(target), fmt(c.sampling_s), ok ? fmt(t) : "–",
-                    ok ? fmt(c.sampling_s / t) : "–"});
-            print_bench_line("frame_adaptive_equal_quality",
-                             {{"filter", filter},
-                              {"reference", use_own ? "own" : "common"},
-                              {"cycles_threshold", fmt(opt.cycles_threshold, 4)},
-                              {"cycles_max_spp", std::to_string(max_spp)},
-                              {"rmse", fmt(target, 4)},
-                              {"cycles_sampling_s", fmt(c.sampling_s, 4)},
-                              {"ov9d_frame_s", fmt(t, 4)},
-                              {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
-        }
-    }
-    std::printf(
-        "\nEqual quality with adaptive sampling on both (ov9d's time read off its "
-        "threshold sweep):\n");
-    eq.print();
+    if (opt.adaptive.skip) return;
+    const auto render_adaptive = [&](const AdaptiveSampling& a) {
+        AdaptiveRun run;
+        run.seconds =
+            ov9d->measure(opt.adaptive.max_spp, 2, &run.image, 0, pf, a, &run.samples_per_pixel)
+                .total();
+        return run;
+    };
+    compare_adaptive(opt.adaptive, {"frame_adaptive_equal_quality", "frame"}, filter, opt.out_dir,
+                     render_adaptive, setup, {refs.ov9d, refs.cycles, refs.common});
 }
 
 int run(const Options& opt) {
@@ -444,17 +335,7 @@ int main(int argc, char** argv) {
         ->excludes("--lambert");
     app.add_option("--filters", opt.filters, "matched pixel filters: box1, bh1.5 (default both)")
         ->delimiter(',');
-    app.add_flag("--no-adaptive", opt.no_adaptive, "skip the adaptive-sampling comparison");
-    app.add_option("--adaptive", opt.adaptive,
-                   "ov9d's adaptive noise thresholds in (0, 1], comma-separated")
-        ->check(CLI::Range(1e-6, 1.0))
-        ->delimiter(',');
-    app.add_option("--adaptive-max-spp", opt.adaptive_max_spp, "ov9d adaptive: most spp");
-    app.add_option("--adaptive-min-spp", opt.adaptive_min_spp, "ov9d adaptive: first check");
-    app.add_option("--cycles-threshold", opt.cycles_threshold, "Cycles' noise threshold");
-    app.add_option("--cycles-adaptive-max", opt.cycles_adaptive_max,
-                   "Cycles adaptive: most spp per run, comma-separated")
-        ->delimiter(',');
+    add_adaptive_options(app, &opt.adaptive);
     CLI11_PARSE(app, argc, argv);
     try {
         return run(opt);

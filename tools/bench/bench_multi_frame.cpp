@@ -44,6 +44,7 @@ struct Options {
     RecipeFrameComparison cmp;
     Options() {
         cmp.bench_name = "multi_frame_equal_quality";
+        cmp.adaptive_bench_name = "multi_frame_adaptive_equal_quality";
         cmp.out_dir = "/tmp/ov9d_bench_multi_frame";
     }
 };
@@ -80,17 +81,19 @@ void build_scene(const Options& opt, BenchScene* s) {
         opt.width);
 }
 
-Ov9dRun render_ov9d(const Options& opt, const BenchScene& s, int spp, std::uint64_t seed) {
+Ov9dRun render_ov9d(const Options& opt, const BenchScene& s, int spp, std::uint64_t seed,
+                    const AdaptiveSampling& adaptive) {
     RenderSettings settings;
     settings.spp = spp;
     settings.filter = cycles_matched_filter(opt.cmp.filter, "--filter");
     settings.max_depth = s.recipe.max_depth;
     settings.clamp_indirect = float(s.recipe.clamp_indirect);
     settings.seed = seed;
+    settings.adaptive = adaptive;
     settings.lights_visible_to_camera = true;
     const FrameImages images =
         render_frame(s.device, s.settled->frame_setup(s.camera.cam_from_world), s.camera, settings);
-    return {images.timings.rgb_s, to_srgb8(images.rgb_linear)};
+    return {images.timings.rgb_s, to_srgb8(images.rgb_linear), images.rgb_linear.samples_per_pixel};
 }
 
 // The room, the ceiling panel and the settled objects as the renderer sees them.
@@ -123,7 +126,10 @@ int run(const Options& opt) {
         opt.threads, s.recipe.max_depth, s.recipe.clamp_indirect, opt.cmp.filter.c_str(),
         opt.cmp.lambert ? ", Lambert surfaces on both" : "");
     const int status = compare_with_cycles(
-        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(opt, s, spp, seed); },
+        opt.cmp,
+        [&](int spp, std::uint64_t seed, const AdaptiveSampling& a) {
+            return render_ov9d(opt, s, spp, seed, a);
+        },
         [&] { return export_for_blender(opt, s); });
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others.percent());

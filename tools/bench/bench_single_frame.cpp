@@ -39,6 +39,7 @@ struct Options {
     RecipeFrameComparison cmp;
     Options() {
         cmp.bench_name = "single_frame_equal_quality";
+        cmp.adaptive_bench_name = "single_frame_adaptive_equal_quality";
         cmp.out_dir = "/tmp/ov9d_bench_single_frame";
     }
 };
@@ -76,13 +77,15 @@ void build_frame(const Options& opt, BenchFrame* f) {
     f->camera = scaled_to_width(f->frame->camera(), opt.width);
 }
 
-Ov9dRun render_ov9d(const Options& opt, const BenchFrame& f, int spp, std::uint64_t seed) {
+Ov9dRun render_ov9d(const Options& opt, const BenchFrame& f, int spp, std::uint64_t seed,
+                    const AdaptiveSampling& adaptive) {
     RenderSettings settings = f.frame->settings();
     settings.spp = spp;
     settings.seed = seed;
+    settings.adaptive = adaptive;
     settings.filter = cycles_matched_filter(opt.cmp.filter, "--filter");
     const FrameImages images = render_frame(f.device, f.frame->setup(), f.camera, settings);
-    return {images.timings.rgb_s, to_srgb8(images.rgb_linear)};
+    return {images.timings.rgb_s, to_srgb8(images.rgb_linear), images.rgb_linear.samples_per_pixel};
 }
 
 // The object, its area lights back in the world, the sky and the background colour.
@@ -115,7 +118,10 @@ int run(const Options& opt) {
         f.camera.width, f.camera.height, opt.threads, f.recipe.max_depth, f.recipe.clamp_indirect,
         opt.cmp.filter.c_str(), opt.cmp.lambert ? ", Lambert surfaces on both" : "");
     const int status = compare_with_cycles(
-        opt.cmp, [&](int spp, std::uint64_t seed) { return render_ov9d(opt, f, spp, seed); },
+        opt.cmp,
+        [&](int spp, std::uint64_t seed, const AdaptiveSampling& a) {
+            return render_ov9d(opt, f, spp, seed, a);
+        },
         [&] { return export_for_blender(opt, f); });
     std::printf("other processes used %.0f%% of the CPUs over the whole benchmark\n",
                 others.percent());

@@ -1,12 +1,13 @@
 # Anchor: Blender Cycles on one recipe frame that bench_multi_frame or bench_single_frame exported
 # (its surfaces with the materials they render with, the point light and area lights, the
 # constant world and what the camera sees instead of it, the camera), at a fixed sample count,
-# CPU, 2 threads, no denoiser, no adaptive sampling, a 1-pixel box filter (ov9d's) or with
+# CPU, 2 threads, no denoiser, no adaptive sampling unless --adaptive T (Cycles' noise threshold T,
+# its automatic minimum of samples, SPP the most), a 1-pixel box filter (ov9d's) or with
 # --filter bh1.5 Blackman-Harris, textures filtered in linear values (cycles_shared.py); with
 # --ov9d-material, ov9d's surface model instead of the Principled BSDF (cycles_frame.py says
 # which); with --lambert, a Diffuse BSDF; lights invisible to the camera.
 # Usage: blender -b --factory-startup --python cycles_multi.py -- SCENE.json OUTDIR SPP
-#        [--standard] [--seed N] [--filter box1|bh1.5] [--lambert | --ov9d-material]
+#        [--standard] [--seed N] [--filter box1|bh1.5] [--adaptive T] [--lambert | --ov9d-material]
 # The argument list is cycles_frame.py's, so the same runner drives both. Prints
 # `CYCLES_BENCH setup_s=… render_s=… spp=…` and writes OUTDIR/cycles.png.
 import bpy, json, os, sys, time, mathutils
@@ -16,6 +17,7 @@ scene_file, outdir, spp = argv[0], argv[1], int(argv[2])
 standard_view = "--standard" in argv[3:]
 seed = int(argv[argv.index("--seed") + 1]) if "--seed" in argv[3:] else 0
 pixel_filter = argv[argv.index("--filter") + 1] if "--filter" in argv[3:] else "box1"
+adaptive = float(argv[argv.index("--adaptive") + 1]) if "--adaptive" in argv[3:] else 0.0
 if pixel_filter not in ("box1", "bh1.5"):
     sys.exit("cycles_multi.py: --filter must be box1 or bh1.5, not " + pixel_filter)
 t0 = time.time()
@@ -140,7 +142,10 @@ scene.render.engine = "CYCLES"
 scene.cycles.device = "CPU"
 scene.cycles.samples = spp
 scene.cycles.seed = seed
-scene.cycles.use_adaptive_sampling = False
+scene.cycles.use_adaptive_sampling = adaptive > 0
+if adaptive > 0:
+    scene.cycles.adaptive_threshold = adaptive
+    scene.cycles.adaptive_min_samples = 0  # Cycles' own choice: 64 at 0.01
 scene.cycles.use_denoising = False
 scene.cycles.max_bounces = spec["max_bounces"]
 scene.cycles.sample_clamp_indirect = spec["clamp_indirect"]

@@ -36,6 +36,7 @@ void add_comparison_options(CLI::App& app, RecipeFrameComparison* c) {
     app.add_option("--filter", c->filter, "matched pixel filter: box1 or bh1.5")
         ->check(CLI::IsMember({"box1", "bh1.5"}))
         ->capture_default_str();
+    add_adaptive_options(app, &c->adaptive);
 }
 
 namespace {
@@ -50,19 +51,29 @@ std::vector<SweepPoint> against(const std::vector<int>& sweep, const std::vector
     return out;
 }
 
+// A frame of a few tens of milliseconds times badly once (the first touches of its memory, the
+// host's jitter): its fastest of up to three runs, each the same image.
+Ov9dRun timed(const RenderOv9d& render_ov9d, int spp, std::uint64_t seed,
+              const AdaptiveSampling& adaptive) {
+    Ov9dRun run = render_ov9d(spp, seed, adaptive);
+    for (int k = 1; k < 3 && run.rgb_s < 1.0; ++k)
+        run.rgb_s = std::min(run.rgb_s, render_ov9d(spp, seed, adaptive).rgb_s);
+    return run;
+}
+
 }  // namespace
 
-int compare_with_cycles(const RecipeFrameComparison& c,
-                        const std::function<Ov9dRun(int spp, std::uint64_t seed)>& render_ov9d,
+int compare_with_cycles(const RecipeFrameComparison& c, const RenderOv9d& render_ov9d,
                         const std::function<std::string()>& export_scene) {
-    const Ov9dRun ov9d_ref = render_ov9d(c.ref_spp, 1);  // the sweep uses seed 0
+    const AdaptiveSampling fixed;
+    const Ov9dRun ov9d_ref = render_ov9d(c.ref_spp, 1, fixed);  // the sweep uses seed 0
     write_png(c.out_dir + "/ov9d_ref.png", ov9d_ref.image);
     std::printf("ov9d reference: %d spp, rgb %.1f s, mean level %.2f\n", c.ref_spp, ov9d_ref.rgb_s,
                 mean_level(ov9d_ref.image));
     std::vector<Ov9dRun> ov9d_runs;
     const std::vector<int> sweep = bracketing_sweep(c.spp);
     for (int spp : sweep) {
-        ov9d_runs.push_back(render_ov9d(spp, 0));
+        ov9d_runs.push_back(timed(render_ov9d, spp, 0, fixed));
         write_png(c.out_dir + "/ov9d_spp" + std::to_string(spp) + ".png", ov9d_runs.back().image);
     }
     const std::vector<SweepPoint> ov9d_own = against(sweep, ov9d_runs, ov9d_ref.image);
@@ -71,8 +82,9 @@ int compare_with_cycles(const RecipeFrameComparison& c,
     std::optional<CyclesRun> cycles_ref;
     LevelImage common;
     std::vector<SweepPoint> ov9d_common;
+    CyclesSetup setup;
     if (cycles) {
-        CyclesSetup setup = cycles_setup(c.blender, c.script, export_scene(), c.out_dir, c.filter);
+        setup = cycles_setup(c.blender, c.script, export_scene(), c.out_dir, c.filter);
         setup.ov9d_material = c.cycles_ov9d_material;
         setup.lambert = c.lambert;
         cycles_ref = run_cycles(setup, c.cycles_ref_spp, 1);
@@ -131,6 +143,13 @@ int compare_with_cycles(const RecipeFrameComparison& c,
                               {"ratio_sampling_s", fmt(ratio, 4)}});
         }
     eq.print();
+    if (c.adaptive.skip) return 0;
+    const auto render_adaptive = [&](const AdaptiveSampling& a) {
+        Ov9dRun run = timed(render_ov9d, c.adaptive.max_spp, 0, a);
+        return AdaptiveRun{run.rgb_s, std::move(run.image), std::move(run.samples_per_pixel)};
+    };
+    compare_adaptive(c.adaptive, {c.adaptive_bench_name, "rgb"}, c.filter, c.out_dir,
+                     render_adaptive, setup, {ov9d_ref.image, cycles_ref->image, common});
     return 0;
 }
 
