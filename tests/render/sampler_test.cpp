@@ -2,7 +2,8 @@
 // form a (0,m,2)-net (every elementary box of area 2^−m holds exactly one point), the 4D draw's
 // first and last pairs do too (its last pair to t = 1), and its four dimensions jointly form a
 // (2,m,4)-net, the t-value of Sobol's first four dimensions. The byte tables agree with the
-// direction-number recurrence bit by bit.
+// direction-number recurrence bit by bit, and
+// the bit reversal and the scramble's shortcut agree with their definitions.
 #include "ov9d/render/sampler.h"
 
 #include <functional>
@@ -109,6 +110,23 @@ TEST(PixelSampler, ByteTablesMatchTheDirectionNumberRecurrence) {
     EXPECT_EQ(kSobol(2, 3), 0x40000000u);
     EXPECT_EQ(kSobol(3, 2), 0xc0000000u);  // m_2 = 3
     EXPECT_EQ(kSobol(3, 4), 0x20000000u);  // m_3 = 1
+}
+
+TEST(PixelSampler, BitReversalAndTheScrambledRadicalInverseMatchTheirDefinitions) {
+    const auto reversed_bit_by_bit = [](std::uint32_t x) {
+        std::uint32_t r = 0;
+        for (int bit = 0; bit < 32; ++bit) r |= ((x >> bit) & 1u) << (31 - bit);
+        return r;
+    };
+    std::uint64_t state = 12345;
+    for (int k = 0; k < 100000; ++k) {
+        const auto x = std::uint32_t(state = mix64(state)), seed = std::uint32_t(state >> 32);
+        ASSERT_EQ(reverse_bits32(x), reversed_bit_by_bit(x)) << x;
+        ASSERT_EQ(owen_scrambled_radical_inverse(x, seed), owen_scramble(reverse_bits32(x), seed))
+            << x << " " << seed;
+    }
+    EXPECT_EQ(reverse_bits32(1u), 0x80000000u);
+    EXPECT_EQ(reverse_bits32(0x12345678u), 0x1e6a2c48u);
 }
 
 }  // namespace

@@ -15,6 +15,13 @@ void basis(const Vec3& n, Vec3* t, Vec3* b) {
     *b = Vec3(c, sign + n.y() * n.y() * a, -n.y());
 }
 
+// (cos 2πu, sin 2πu) in single precision: a sampled direction needs no more, and the float pair
+// costs a fraction of the double one (every bounce draws one).
+Eigen::Vector2d circle_point(double u) {
+    const float phi = float(2.0 * M_PI * u);
+    return {std::cos(phi), std::sin(phi)};
+}
+
 }  // namespace
 
 double bump_shadowing(const Vec3& n, const Vec3& n_lobe, const Vec3& wi) {
@@ -87,7 +94,6 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
                ((1.0f - std::clamp(p.metallic, 0.0f, 1.0f)) / float(M_PI));
     const double roughness = std::clamp(double(p.roughness), 0.03, 1.0);
     alpha_ = roughness * roughness;
-    lambda_wo_ = lambda(wo_);
     const double ws = luminance(specular_), wd = luminance(diffuse_) * M_PI;
     // A lobe that reflects nothing gets no samples (a Lambert-only or a metallic surface);
     // otherwise each keeps at least 5%, for the directions the other's shape misses.
@@ -95,6 +101,8 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
         p_specular_ = ws > 0 ? 1.0 : wd > 0 ? 0.0 : 0.5;
     else
         p_specular_ = std::clamp(ws / (ws + wd), 0.05, 0.95);
+    // Smith's Λ(ωo) serves the specular lobe alone (a Lambert surface's bounce skips its sqrt).
+    lambda_wo_ = p_specular_ > 0 ? lambda(wo_) : 0.0;
 }
 
 double Bsdf::ggx_d(const Vec3& h) const {
@@ -155,8 +163,9 @@ double Bsdf::pdf(const Vec3& wi_world) const {
 Vec3 Bsdf::sample_cosine(const Vec2& u) const {
     // Malley's method about the diffuse lobe's normal, in a frame of its own when the specular
     // lobe's turned away from it.
-    const double r = std::sqrt(u.x()), phi = 2.0 * M_PI * u.y();
-    const Vec3 local(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u.x())));
+    const double r = std::sqrt(u.x());
+    const Eigen::Vector2d c = circle_point(u.y());
+    const Vec3 local(r * c.x(), r * c.y(), std::sqrt(std::max(0.0, 1.0 - u.x())));
     if (n_spec_ == n_diffuse_) return to_world(local);
     Vec3 t, b;
     basis(n_diffuse_, &t, &b);
@@ -172,8 +181,8 @@ bool Bsdf::sample(double u_lobe, const Vec2& u, BsdfSample* s) const {
         Vec3 t1 = len2 > 0 ? Vec3(-vh.y(), vh.x(), 0) / std::sqrt(len2) : Vec3(1, 0, 0);
         Vec3 t2 = vh.cross(t1);
         const double r = std::sqrt(u.x());
-        const double phi = 2.0 * M_PI * u.y();
-        double p1 = r * std::cos(phi), p2 = r * std::sin(phi);
+        const Eigen::Vector2d c = circle_point(u.y());
+        double p1 = r * c.x(), p2 = r * c.y();
         const double sv = 0.5 * (1.0 + vh.z());
         p2 = (1.0 - sv) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + sv * p2;
         Vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;

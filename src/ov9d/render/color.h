@@ -1,6 +1,7 @@
 // Colour helpers: linear RGB as floats, sRGB transfer functions.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -26,7 +27,11 @@ inline std::uint8_t encode_srgb8(float linear) {
     if (linear >= 1.0f) return 255;
     return static_cast<std::uint8_t>(std::lround(linear_to_srgb(linear) * 255.0f));
 }
-// Decoded 8-bit sRGB, by table.
-float srgb8_to_linear(std::uint8_t v);
+// Decoded 8-bit sRGB, by table: inline and filled before main, as every texel lookup of a base
+// colour decodes three of these.
+extern const std::array<float, 256> kSrgb8ToLinear;
+inline float srgb8_to_linear(std::uint8_t v) {
+    return kSrgb8ToLinear[v];
+}
 
 }  // namespace ov9d

@@ -17,20 +17,26 @@ inline std::uint32_t reverse_bits32(std::uint32_t x) {
     x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
     x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
     x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-    return (x >> 16) | (x << 16);
+    return __builtin_bswap32(x);  // the bytes' order: one instruction for the last two steps
 }
 
 // A hash that only lets higher bits depend on lower ones (Laine–Karras); applied to the
 // bit-reversed value it is a nested uniform (Owen) scramble.
-inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
-    x = reverse_bits32(x);
+inline std::uint32_t laine_karras_permutation(std::uint32_t x, std::uint32_t seed) {
     x += seed;
     x ^= x * 0x6c50b47cu;
     x ^= x * 0xb82f1e52u;
     x ^= x * 0xc7afe638u;
     x ^= x * 0x8d22f6e6u;
-    return reverse_bits32(x);
+    return x;
+}
+inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+    return reverse_bits32(laine_karras_permutation(reverse_bits32(x), seed));
+}
+// owen_scramble(reverse_bits32(i), seed), the scrambled van der Corput point of index i, without
+// reversing i twice (sampling draws one per dimension of every sample).
+inline std::uint32_t owen_scrambled_radical_inverse(std::uint32_t i, std::uint32_t seed) {
+    return reverse_bits32(laine_karras_permutation(i, seed));
 }
 
 // Sobol dimensions 1, 2 and 3 (dimension 0 is the bit-reversed index): Joe and Kuo's primitive
@@ -110,7 +116,7 @@ class PixelSampler {
     }
     double next_1d() {
         const Draw d = start();
-        return to_unit(owen_scramble(reverse_bits32(d.index), std::uint32_t(d.hash >> 32)));
+        return to_unit(owen_scrambled_radical_inverse(d.index, std::uint32_t(d.hash >> 32)));
     }
 
   private:
@@ -124,7 +130,7 @@ class PixelSampler {
         return {h, owen_scramble(sample_, std::uint32_t(h))};
     }
     static Vec2 first_pair(const Draw& d) {
-        return {to_unit(owen_scramble(reverse_bits32(d.index), std::uint32_t(d.hash >> 32))),
+        return {to_unit(owen_scrambled_radical_inverse(d.index, std::uint32_t(d.hash >> 32))),
                 to_unit(owen_scramble(sobol_dim1(d.index), std::uint32_t(mix64(d.hash))))};
     }
 

@@ -9,6 +9,8 @@ namespace ov9d {
 namespace {
 
 int wrap_index(int i, int n, TextureWrap mode) {
+    // Inside the image every mode is the identity: no integer division for most lookups.
+    if (unsigned(i) < unsigned(n)) return i;
     switch (mode) {
         case TextureWrap::Clamp:
             return i < 0 ? 0 : (i >= n ? n - 1 : i);
@@ -23,8 +25,9 @@ int wrap_index(int i, int n, TextureWrap mode) {
     }
 }
 
+// Inlined into bilinear's four calls, so that a caller's unused alpha costs nothing.
 template <bool Srgb>
-Eigen::Vector4f texel(const Texture& tex, int x, int y) {
+[[gnu::always_inline]] inline Eigen::Vector4f texel(const Texture& tex, int x, int y) {
     const std::uint8_t* p = &tex.texels[(size_t(y) * tex.width + x) * tex.channels];
     Eigen::Vector4f v(0, 0, 0, 1);
     auto decode = [](std::uint8_t c) { return Srgb ? srgb8_to_linear(c) : c / 255.0f; };
