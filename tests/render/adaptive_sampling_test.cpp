@@ -1,7 +1,9 @@
-// Adaptive sampling: where its passes end, what its error measure is on samples whose moments
-// are known, and, on a rendered scene, that pixels stop only at the pass ends, that the noisy ones
-// take more samples than the flat ones, that neighbours keep a silhouette's pixels going, that an
-// unreachable threshold is the fixed-spp render, and that the thread count changes nothing.
+// Adaptive sampling: where its passes end, what its two error measures are on samples whose
+// moments are known, and, on a rendered scene, that pixels stop only at the pass ends, that the
+// noisy ones take more samples than the flat ones, that neighbours keep a silhouette's pixels
+// going, that an unreachable threshold is the fixed-spp render, that the frame measure buys a
+// lower 8-bit error for its samples than the pixel measure, and that the thread count changes
+// nothing.
 #include "ov9d/render/adaptive_sampling.h"
 
 #include <tbb/global_control.h>
@@ -63,6 +65,49 @@ TEST(AdaptiveSampling, ErrorIsTheStandardErrorOverTheSquareRootOfTheMean) {
     EXPECT_NEAR(flat.relative_error(), 0.0, 1e-9);
 }
 
+TEST(AdaptiveSampling, FrameErrorIsTheSamplesDeviationIn8BitLevelsOverTheirCount) {
+    // Red alternating 0.1 and 0.3 (mean 0.2, variance 0.01·n/(n − 1)), green and blue constant:
+    // only red counts, through the sRGB curve's slope at 0.2.
+    const int n = 64;
+    PixelMoments m;
+    EXPECT_TRUE(std::isinf(m.levels_per_sample()));
+    for (int i = 0; i < n; ++i) m.add(Rgb(i % 2 ? 0.3f : 0.1f, 0.2f, 0.2f));
+    const double slope_02 = 1.055 / 2.4 * std::pow(0.2, 1.0 / 2.4 - 1.0);
+    EXPECT_NEAR(m.levels_per_sample(), 255 * slope_02 * std::sqrt(0.01 * n / (n - 1)) / n, 1e-6);
+    EXPECT_EQ(m.error(AdaptiveError::Frame), m.levels_per_sample());
+    EXPECT_EQ(m.error(AdaptiveError::Pixel), m.relative_error());
+
+    // Dark: the curve's linear toe (slope 12.92), so the same absolute noise weighs far more.
+    PixelMoments dark;
+    for (int i = 0; i < n; ++i) dark.add(Rgb(0.0f, i % 2 ? 0.002f : 0.0f, 0.0f));
+    EXPECT_NEAR(dark.levels_per_sample(), 255 * 12.92 * std::sqrt(1e-6 * n / (n - 1)) / n, 1e-6);
+
+    // The written value clips at white. A mean of 1.5 whose standard error is 0.126 is surely
+    // above it: it counts (almost) nothing, where at white's slope it would count 1.77 levels.
+    PixelMoments bright;
+    for (int i = 0; i < n; ++i) bright.add(Rgb(0, 0, i % 2 ? 2.5f : 0.5f));
+    const double white_slope = 1.055 / 2.4;
+    EXPECT_LT(bright.levels_per_sample(),
+              1e-3 * 255 * white_slope * std::sqrt(1.0 * n / (n - 1)) / n);
+    // A mean of 1.05 that one bright sample in seven (6.35 among 0.165s) lifted past white, with
+    // a standard error of 0.27, may well lie below it: weighed by that chance, Φ(−0.18) = 0.43.
+    PixelMoments near_white;
+    double sum = 0, sum_sq = 0;
+    const int k = 63;
+    for (int i = 0; i < k; ++i) {
+        const float v = i % 7 == 0 ? 6.35f : 0.165f;
+        near_white.add(Rgb(0, 0, v));
+        sum += v, sum_sq += double(v) * v;
+    }
+    const double mean = sum / k, var = (sum_sq - sum * mean) / (k - 1);
+    const double se = std::sqrt(var / k);
+    ASSERT_NEAR(mean, 1.048, 1e-3);
+    const double chance_below = 0.5 * std::erfc((mean - 1) / (std::sqrt(2.0) * se));
+    EXPECT_NEAR(chance_below, 0.43, 0.005);
+    EXPECT_NEAR(near_white.levels_per_sample(),
+                255 * white_slope * chance_below * std::sqrt(var) / k, 1e-6);
+}
+
 // The path tracer test's scene: a glossy red sphere on a floor, a rect light and a point light
 // (hard and soft shadows), and a dim environment.
 struct SphereScene {
@@ -96,13 +141,15 @@ struct SphereScene {
                        *env);
     }
 
-    RgbImage render(int spp, double threshold, int min_spp, int threads, std::uint64_t seed = 7) {
+    RgbImage render(int spp, double threshold, int min_spp, int threads, std::uint64_t seed = 7,
+                    AdaptiveError error = AdaptiveError::Pixel) {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
         RenderSettings s;
         s.spp = spp;
         s.seed = seed;
         s.adaptive.noise_threshold = threshold;
         s.adaptive.min_spp = min_spp;
+        s.adaptive.error = error;
         return render_rgb(*scene, cam, *lights, *env, Background{}, s);
     }
 };
@@ -136,9 +183,16 @@ TEST(AdaptiveSampling, AnUnreachableThresholdIsTheFixedRender) {
 
 TEST(AdaptiveSampling, SameBytesAndSampleCountsWhateverTheThreadCount) {
     SphereScene s;
-    const RgbImage one = s.render(256, 0.02, 8, 1), two = s.render(256, 0.02, 8, 2);
-    EXPECT_EQ(one.samples_per_pixel, two.samples_per_pixel);
-    for (size_t i = 0; i < one.linear.size(); ++i) ASSERT_EQ(one.linear[i], two.linear[i]) << i;
+    for (const AdaptiveError error : {AdaptiveError::Pixel, AdaptiveError::Frame}) {
+        const double threshold = error == AdaptiveError::Pixel ? 0.02 : 0.4;
+        const RgbImage one = s.render(256, threshold, 8, 1, 7, error);
+        const RgbImage two = s.render(256, threshold, 8, 2, 7, error);
+        EXPECT_EQ(one.samples_per_pixel, two.samples_per_pixel);
+        for (size_t i = 0; i < one.linear.size(); ++i) ASSERT_EQ(one.linear[i], two.linear[i]) << i;
+        // Not all at one count: the threshold stopped some pixels and not others.
+        const std::set<int> counts(one.samples_per_pixel.begin(), one.samples_per_pixel.end());
+        EXPECT_GE(counts.size(), 4u);
+    }
 }
 
 // Per pixel, the error a fixed-spp render leaves: |pixel − reference| summed over channels,
@@ -194,6 +248,82 @@ TEST(AdaptiveSampling, NoisyPixelsTakeMoreSamplesAndFlatOnesStopEarly) {
     };
     EXPECT_LT(decile90(e_adaptive), decile90(e_fixed))
         << "at " << equal_spp << " spp each (adaptive: mean " << mean_spp << ")";
+}
+
+// A small white ball under a rectangle light, seen against a nearly black sky: a sample that
+// misses the ball's edge is dark and one that hits it is bright, so the silhouette's pixels are
+// far noisier than the lit surface's.
+struct BallOnBlack {
+    EmbreeDevice device;
+    Material white;
+    std::optional<ShapeBvh> ball;
+    std::optional<FrameScene> scene;
+    Environment env{Rgb(0.02f, 0.02f, 0.02f)};  // a dark grey sky
+    std::optional<LightSet> lights;
+    Camera cam = test::small_camera(80, 60);
+
+    BallOnBlack() {
+        white.base_color_factor = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1);
+        ball.emplace(device, 30.0, white);
+        RectLight light;
+        light.corner = Vec3(-150, -400, 300);
+        light.edge_u = Vec3(0, 0, 300);
+        light.edge_v = Vec3(300, 0, 0);
+        light.radiance = Rgb(3, 3, 3);
+        scene.emplace(device,
+                      std::vector<RenderInstance>{{&*ball, {Mat3::Identity(), Vec3(0, 0, 600)}}},
+                      std::vector<RectLight>{light});
+        lights.emplace(*scene, std::vector<PointLight>{}, env);
+    }
+
+    RgbImage render(int spp, double threshold, AdaptiveError error, std::uint64_t seed = 7) {
+        RenderSettings s;
+        s.spp = spp;
+        s.seed = seed;
+        s.adaptive.noise_threshold = threshold;
+        s.adaptive.min_spp = 8;
+        s.adaptive.error = error;
+        return render_rgb(*scene, cam, *lights, env, Background{}, s);
+    }
+};
+
+// Squared error of the 8-bit sRGB image (unrounded) against the reference's, summed over pixels.
+double srgb_squared_error(const RgbImage& img, const RgbImage& reference) {
+    double sum = 0;
+    for (size_t i = 0; i < img.linear.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            const auto level = [](float v) {
+                return 255.0 * linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
+            };
+            const double d = level(img.linear[i][c]) - level(reference.linear[i][c]);
+            sum += d * d;
+        }
+    return sum;
+}
+
+double mean_spp(const RgbImage& img) {
+    return std::accumulate(img.samples_per_pixel.begin(), img.samples_per_pixel.end(), 0.0) /
+           double(img.samples_per_pixel.size());
+}
+
+// What the frame measure is for: for the samples spent, a lower 8-bit error than Cycles' measure,
+// which holds the silhouette's pixels to the lit surface's error at a cost ∝ their variance.
+// (Measured: 7.2 spp for 90.5 levels², against 6.7 spp for 143 levels².)
+TEST(AdaptiveSampling, FrameErrorSpendsItsSamplesWhereThe8BitErrorFallsMost) {
+    BallOnBlack w;
+    const RgbImage reference = w.render(8192, 0, AdaptiveError::Pixel, 99);
+    const RgbImage frame = w.render(1024, 0.4, AdaptiveError::Frame);
+    const RgbImage pixel = w.render(1024, 0.04, AdaptiveError::Pixel);
+    const double n_frame = mean_spp(frame), n_pixel = mean_spp(pixel);
+    // About the same samples, so that error × samples (constant at fixed allocation while the
+    // reference's own noise is small) compares the two allocations.
+    ASSERT_LT(std::max(n_frame, n_pixel) / std::min(n_frame, n_pixel), 1.25)
+        << n_frame << " and " << n_pixel << " spp";
+    const double cost_frame = srgb_squared_error(frame, reference) * n_frame;
+    const double cost_pixel = srgb_squared_error(pixel, reference) * n_pixel;
+    EXPECT_LT(cost_frame, 0.8 * cost_pixel)
+        << "frame: " << n_frame << " spp, " << srgb_squared_error(frame, reference)
+        << " levels²; pixel: " << n_pixel << " spp, " << srgb_squared_error(pixel, reference);
 }
 
 // A pixel that sees only the world at its centre but has a surface beside it (a silhouette or

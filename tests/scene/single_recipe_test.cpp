@@ -225,6 +225,12 @@ TEST(SingleRecipe, OutOfRangeValues) {
     expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "min_spp": 1}})",
                  "a pixel needs two samples for a variance");
     expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "max_spp": 9}})", "max_spp");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 0.01, "error": "image"}})",
+                 "adaptive_sampling.error must be 'pixel' or 'frame'");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 2}})",
+                 "adaptive_sampling.noise_threshold must be in (0, 1]");
+    expect_error(R"({"adaptive_sampling": {"noise_threshold": 300, "error": "frame"}})",
+                 "adaptive_sampling.noise_threshold must be in (0, 255] 8-bit levels");
     expect_error(R"({"split": "../x"})", "split must be a plain folder name");
     expect_error(R"({"camera": {"width": 320}})", "camera.width and height must both be positive");
     expect_error(R"({"camera": {"width": 20000, "height": 10}})",
@@ -316,6 +322,15 @@ TEST(SingleRecipe, AdaptiveSamplingIsOffByDefaultAndWrittenOnlyWhenOn) {
     EXPECT_EQ(
         parse(R"({"adaptive_sampling": {"noise_threshold": 0.05, "min_spp": 4}})").adaptive_min_spp,
         4);
+    EXPECT_EQ(on.adaptive_error, "pixel");
+    // The frame measure's threshold is in 8-bit levels, above the pixel measure's range.
+    const SingleRecipe frame =
+        parse(R"({"adaptive_sampling": {"noise_threshold": 2, "error": "frame"}})");
+    EXPECT_EQ(frame.adaptive_error, "frame");
+    EXPECT_EQ(frame.noise_threshold, 2);
+    EXPECT_EQ(to_json(frame)["adaptive_sampling"],
+              Json({{"noise_threshold", 2.0}, {"min_spp", 16}, {"error", "frame"}}));
+    EXPECT_EQ(parse(to_json(frame).dump()).adaptive_error, "frame");
 }
 
 TEST(SingleRecipe, ShippedRecipeParses) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <stdexcept>
 
 #include "bench_timing.h"
 #include "equal_quality.h"
@@ -12,9 +14,15 @@ namespace ov9d::bench {
 void add_adaptive_options(CLI::App& app, AdaptiveComparison* a) {
     app.add_flag("--no-adaptive", a->skip, "skip the adaptive-sampling comparison");
     app.add_option("--adaptive", a->thresholds,
-                   "ov9d's adaptive noise thresholds in (0, 1], comma-separated (default 1 … 0.01)")
-        ->check(CLI::Range(1e-6, 1.0))
+                   "ov9d's adaptive noise thresholds, comma-separated (default: frame 16 … "
+                   "0.125 levels, pixel 1 … 0.01)")
+        ->check(CLI::Range(1e-6, 255.0))
         ->delimiter(',');
+    app.add_option("--adaptive-error", a->error,
+                   "ov9d's error measure: frame (least 8-bit error for the samples; threshold "
+                   "in levels) or pixel (Cycles')")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, AdaptiveError>{
+            {"frame", AdaptiveError::Frame}, {"pixel", AdaptiveError::Pixel}}));
     app.add_option("--adaptive-max-spp", a->max_spp, "ov9d adaptive: most spp")
         ->check(CLI::PositiveNumber);
     app.add_option("--adaptive-min-spp", a->min_spp, "ov9d adaptive: first check")
@@ -73,6 +81,15 @@ ThresholdSweep sweep_thresholds(
     const std::function<AdaptiveRun(const AdaptiveSampling&)>& render_ov9d,
     const AdaptiveReferences& refs) {
     std::vector<double> thresholds = a.thresholds;
+    if (thresholds.empty())
+        thresholds = a.error == AdaptiveError::Frame
+                         ? std::vector<double>{16, 8, 4, 2, 1, 0.5, 0.25, 0.125}
+                         : std::vector<double>{1, 0.64, 0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
+    if (a.error == AdaptiveError::Pixel)
+        for (const double t : thresholds)
+            if (t > 1)
+                throw std::runtime_error(
+                    "--adaptive: the pixel measure's thresholds are at most 1");
     std::sort(thresholds.begin(), thresholds.end(), std::greater<>());  // ascending time
     ThresholdSweep sweep;
     Table table({"ov9d threshold", "mean spp (traced px)", "ov9d " + names.ov9d_time + " s",
@@ -81,6 +98,7 @@ ThresholdSweep sweep_thresholds(
         AdaptiveSampling adaptive;
         adaptive.noise_threshold = thresholds[i];
         adaptive.min_spp = a.min_spp;
+        adaptive.error = a.error;
         const AdaptiveRun run = render_ov9d(adaptive);
         write_rgb_image(
             out_dir + "/adaptive_" + filter + "_threshold" + fmt(thresholds[i]) + ".png",
@@ -90,8 +108,8 @@ ThresholdSweep sweep_thresholds(
         table.add({fmt(thresholds[i]), fmt(mean_traced_spp(run.samples_per_pixel)),
                    fmt(run.seconds), fmt(sweep.own.back().rmse), fmt(sweep.common.back().rmse)});
     }
-    std::printf("\nAdaptive sampling, ov9d (at most %d spp, checks from %d):\n", a.max_spp,
-                a.min_spp);
+    std::printf("\nAdaptive sampling, ov9d (%s error, at most %d spp, checks from %d):\n",
+                a.error == AdaptiveError::Frame ? "frame" : "pixel", a.max_spp, a.min_spp);
     table.print();
     std::printf(
         "pictures (the render, and beside it the samples per pixel from 1 dark blue to %d "
@@ -121,14 +139,16 @@ void compare_adaptive(const AdaptiveComparison& a, const AdaptiveNames& names,
             eq.add({fmt(a.cycles_threshold) + " / " + std::to_string(max_spp),
                     use_own ? "own" : "common", fmt(target), fmt(c.sampling_s), ok ? fmt(t) : "–",
                     ok ? fmt(c.sampling_s / t) : "–"});
-            print_bench_line(names.bench_name, {{"filter", filter},
-                                                {"reference", use_own ? "own" : "common"},
-                                                {"cycles_threshold", fmt(a.cycles_threshold, 4)},
-                                                {"cycles_max_spp", std::to_string(max_spp)},
-                                                {"rmse", fmt(target, 4)},
-                                                {"cycles_sampling_s", fmt(c.sampling_s, 4)},
-                                                {"ov9d_" + names.ov9d_time + "_s", fmt(t, 4)},
-                                                {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
+            print_bench_line(names.bench_name,
+                             {{"filter", filter},
+                              {"reference", use_own ? "own" : "common"},
+                              {"ov9d_error", a.error == AdaptiveError::Frame ? "frame" : "pixel"},
+                              {"cycles_threshold", fmt(a.cycles_threshold, 4)},
+                              {"cycles_max_spp", std::to_string(max_spp)},
+                              {"rmse", fmt(target, 4)},
+                              {"cycles_sampling_s", fmt(c.sampling_s, 4)},
+                              {"ov9d_" + names.ov9d_time + "_s", fmt(t, 4)},
+                              {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
         }
     }
     std::printf(

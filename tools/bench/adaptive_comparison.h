@@ -20,16 +20,19 @@
 namespace ov9d::bench {
 
 struct AdaptiveComparison {
-    // ov9d's sweep; the coarse end is there so that it brackets Cycles at a cap of 50 from
-    // above on noisy frames (the multi-object room's threshold 0.32 is already less noisy).
-    std::vector<double> thresholds{1, 0.64, 0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
+    // ov9d's measure: "frame" (the least 8-bit error for the samples) or "pixel" (Cycles').
+    AdaptiveError error = AdaptiveError::Frame;
+    // ov9d's sweep (empty: the measure's default); the coarse end is there so that it brackets
+    // Cycles at a cap of 50 from above on noisy frames.
+    std::vector<double> thresholds;
     int max_spp = 1024, min_spp = 16;  // ov9d's per pixel
     double cycles_threshold = 0.01;
     std::vector<int> cycles_max_spp{50, 1024};  // one Cycles run each (BOP's recipes cap at 50)
     bool skip = false;
 };
 
-// --adaptive, --adaptive-max-spp, --adaptive-min-spp, --cycles-threshold, --cycles-adaptive-max,
+// --adaptive, --adaptive-error, --adaptive-max-spp, --adaptive-min-spp, --cycles-threshold,
+// --cycles-adaptive-max,
 // --no-adaptive.
 void add_adaptive_options(CLI::App& app, AdaptiveComparison* a);
 

@@ -11,6 +11,8 @@ RenderSettings render_settings_of(const ImageRecipe& recipe) {
         PixelFilter(parse_pixel_filter_kind(recipe.pixel_filter), recipe.pixel_filter_width);
     settings.adaptive.noise_threshold = recipe.noise_threshold;
     settings.adaptive.min_spp = recipe.adaptive_min_spp;
+    settings.adaptive.error =
+        recipe.adaptive_error == "frame" ? AdaptiveError::Frame : AdaptiveError::Pixel;
     settings.seed = recipe.seed;
     return settings;
 }

@@ -10,12 +10,23 @@
 // barriers and every sample depends only on (pixel, sample index), so the image is the same for
 // any thread count or tile order.
 //
-// The error is Cycles' measure, so a threshold means about what it means there (its default, and
-// BlenderProc's, is 0.01): the standard error of the pixel's mean summed over the channels,
-// divided by the square root of the mean's channel sum — the square root standing in for the
-// eye's roughly gamma-½ response, so dark pixels are not held to bright pixels' absolute noise.
-// Cycles estimates the standard error from the difference between the mean of all samples and
-// that of every other one; here it comes from the samples' variance.
+// Two measures of a pixel's error, two meanings of the threshold:
+// - Pixel (the default): Cycles' measure, so a threshold means about what it means there (its
+//   default, and BlenderProc's, is 0.01): the standard error of the pixel's mean summed over the
+//   channels, divided by the square root of the mean's channel sum — the square root standing in
+//   for the eye's roughly gamma-½ response, so dark pixels are not held to bright pixels'
+//   absolute noise. Cycles estimates the standard error from the difference between the mean of
+//   all samples and that of every other one; here it comes from the samples' variance. Every
+//   pixel ends with about the same error, which costs samples ∝ its variance: for the frame's
+//   total squared error that is no better than the same samples everywhere, and the gain over
+//   fixed sampling is the pixels that have no noise at all.
+// - Frame: the least squared error of the written 8-bit sRGB image for the samples spent. A
+//   pixel of one-sample standard deviation σ (in 8-bit sRGB levels: the linear deviation times
+//   the sRGB curve's slope at the mean, channels in quadrature; a channel whose mean is surely
+//   above white, where the written value clips, counts nothing) lowers that error by about σ²/n²
+//   per further sample after n; stopping all pixels at the same σ/n spends samples ∝ σ, which is
+//   the optimum (Neyman's allocation), and leaves noisier pixels noisier than the rest. The
+//   threshold is that σ/n, in levels.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,9 +35,12 @@
 
 namespace ov9d {
 
+enum class AdaptiveError { Pixel, Frame };
+
 struct AdaptiveSampling {
     double noise_threshold = 0;  // 0: off, every pixel takes the frame's spp
     int min_spp = 16;            // samples every pixel takes before its first check
+    AdaptiveError error = AdaptiveError::Pixel;
 
     bool enabled() const { return noise_threshold > 0; }
     // Where the pass after a pixel's first `taken` samples ends, of at most `max_spp`: min_spp,
@@ -45,10 +59,18 @@ class PixelMoments {
         ++count_;
     }
     int count() const { return count_; }
-    // The error described above; +inf with fewer than two samples (no variance yet).
-    double relative_error() const;
+    // The errors described above; +inf with fewer than two samples (no variance yet).
+    double relative_error() const;     // Pixel
+    double levels_per_sample() const;  // Frame: σ / n, 8-bit sRGB levels
+    double error(AdaptiveError measure) const {
+        return measure == AdaptiveError::Frame ? levels_per_sample() : relative_error();
+    }
 
   private:
+    Eigen::Array3d mean() const { return sum_ / double(count_); }
+    // The unbiased sample variance, floored at 0 where rounding leaves a tiny negative.
+    Eigen::Array3d variance() const;
+
     Eigen::Array3d sum_ = Eigen::Array3d::Zero(), sum_sq_ = Eigen::Array3d::Zero();
     int count_ = 0;
 };

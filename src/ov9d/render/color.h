@@ -21,6 +21,10 @@ inline float srgb_to_linear(float v) {
 inline float linear_to_srgb(float v) {
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
+// d linear_to_srgb / d linear, in double (adaptive sampling weighs variances with it).
+inline double srgb_encode_slope(double v) {
+    return v <= 0.0031308 ? 12.92 : (1.055 / 2.4) * std::pow(v, 1.0 / 2.4 - 1.0);
+}
 // 8-bit sRGB of a linear value: clamped, rounded.
 inline std::uint8_t encode_srgb8(float linear) {
     if (!(linear > 0.0f)) return 0;  // also NaN → 0

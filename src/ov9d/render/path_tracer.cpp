@@ -400,10 +400,11 @@ class SamplePasses {
 
     // Converged pixels, then the dilation described above; false once none is left active.
     bool update_active() {
-        const double threshold = pixels_.settings.adaptive.noise_threshold;
+        const AdaptiveSampling& adaptive = pixels_.settings.adaptive;
         std::vector<std::uint8_t> unconverged(active_.size(), 0);
         for (size_t p = 0; p < active_.size(); ++p)
-            unconverged[p] = active_[p] && !(moments_[p].relative_error() < threshold);
+            unconverged[p] =
+                active_[p] && !(moments_[p].error(adaptive.error) < adaptive.noise_threshold);
         bool any = false;
         for (int y = 0; y < H_; ++y)
             for (int x = 0; x < W_; ++x) {

@@ -137,9 +137,17 @@ void read_render_settings(JsonReader& o, ImageRecipe* r) {
     }
     if (o.has("adaptive_sampling")) {
         JsonReader a = o.child("adaptive_sampling");
+        r->adaptive_error = a.string("error", r->adaptive_error);
         r->noise_threshold = a.number("noise_threshold");
-        if (!(r->noise_threshold > 0 && r->noise_threshold <= 1))
-            a.fail("noise_threshold", "must be in (0, 1] (Cycles' default is 0.01)");
+        if (r->adaptive_error == "pixel") {
+            if (!(r->noise_threshold > 0 && r->noise_threshold <= 1))
+                a.fail("noise_threshold", "must be in (0, 1] (Cycles' default is 0.01)");
+        } else if (r->adaptive_error == "frame") {
+            if (!(r->noise_threshold > 0 && r->noise_threshold <= 255))
+                a.fail("noise_threshold", "must be in (0, 255] 8-bit levels with error 'frame'");
+        } else {
+            a.fail("error", "must be 'pixel' or 'frame'");
+        }
         r->adaptive_min_spp = a.integer("min_spp", r->adaptive_min_spp);
         if (r->adaptive_min_spp < 2 || r->adaptive_min_spp > r->spp)
             a.fail("min_spp", "must be in [2, spp] (spp = " + std::to_string(r->spp) +
@@ -229,9 +237,12 @@ void add_render_settings_json(const ImageRecipe& r, Json& object) {
     // key existed, which their run.json holds, still read back to the same JSON.
     if (r.pixel_filter != "box")
         object["pixel_filter"] = {{"type", r.pixel_filter}, {"width", r.pixel_filter_width}};
-    if (r.noise_threshold > 0)
+    if (r.noise_threshold > 0) {
         object["adaptive_sampling"] = {{"noise_threshold", r.noise_threshold},
                                        {"min_spp", r.adaptive_min_spp}};
+        // Like pixel_filter: the default unwritten, so earlier recipes read back the same.
+        if (r.adaptive_error != "pixel") object["adaptive_sampling"]["error"] = r.adaptive_error;
+    }
     object["depth_scale"] = r.depth_scale;
     object["rgb"] = r.rgb;
     object["seed"] = r.seed;

@@ -51,10 +51,12 @@ struct ImageRecipe {
     std::string pixel_filter = "box";
     double pixel_filter_width = 1;
     // Adaptive sampling (render/adaptive_sampling.h) when the threshold is above 0: pixels stop
-    // once their error is below it (Cycles' and BlenderProc's default threshold is 0.01), checked
-    // from adaptive_min_spp samples on; spp is then the most a pixel takes.
+    // once their error is below it, checked from adaptive_min_spp samples on; spp is then the
+    // most a pixel takes. "pixel" error: Cycles' measure (its and BlenderProc's default
+    // threshold is 0.01); "frame": the least 8-bit error for the samples (threshold in levels).
     double noise_threshold = 0;
     int adaptive_min_spp = 16;
+    std::string adaptive_error = "pixel";
     double depth_scale = 0.1;  // mm per depth PNG unit
     std::string rgb = "jpg";   // "jpg" (quality 95) or "png"
     std::uint64_t seed = 0;
