@@ -378,24 +378,38 @@ class SamplePasses {
         for (const DroppedTally& tile : tiles) total->merge(tile);
     }
 
-    // Samples [from, to) of every active pixel, tile by tile in parallel.
+    // Samples [from, to) of every active pixel, in parallel over runs of the active pixels taken
+    // tile by tile: the first pass keeps the tiles' locality, and the late passes, where few
+    // pixels are left (silhouettes, highlights), still spread them over every thread instead of
+    // leaving them to the few tiles they sit in. A run holds about kRunSamples samples; every
+    // pixel's samples are its own, so the runs' bounds change no byte.
     std::vector<DroppedTally> pass(int from, int to) {
-        const int tiles_x = (W_ + kTile - 1) / kTile, tiles_y = (H_ + kTile - 1) / kTile;
-        std::vector<DroppedTally> dropped(size_t(tiles_x) * tiles_y);
-        tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const auto& range) {
-            for (int tile = range.begin(); tile != range.end(); ++tile) {
-                const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
+        const std::vector<size_t> pixels = active_in_tile_order();
+        constexpr size_t kRunSamples = 4096;
+        const size_t run = std::max<size_t>(1, kRunSamples / size_t(to - from));
+        const size_t runs = (pixels.size() + run - 1) / run;
+        std::vector<DroppedTally> dropped(runs);
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, runs), [&](const auto& range) {
+            for (size_t r = range.begin(); r != range.end(); ++r)
+                for (size_t k = r * run; k < std::min(pixels.size(), (r + 1) * run); ++k) {
+                    const size_t p = pixels[k];
+                    pixels_.add_samples(int(p % W_), int(p / W_), from, to, &sums_[p],
+                                        moments_.empty() ? nullptr : &moments_[p], &dropped[r]);
+                }
+        });
+        return dropped;
+    }
+
+    std::vector<size_t> active_in_tile_order() const {
+        std::vector<size_t> pixels;
+        for (int ty = 0; ty < H_; ty += kTile)
+            for (int tx = 0; tx < W_; tx += kTile)
                 for (int y = ty; y < std::min(H_, ty + kTile); ++y)
                     for (int x = tx; x < std::min(W_, tx + kTile); ++x) {
                         const size_t p = size_t(y) * W_ + x;
-                        if (!active_[p]) continue;
-                        pixels_.add_samples(x, y, from, to, &sums_[p],
-                                            moments_.empty() ? nullptr : &moments_[p],
-                                            &dropped[size_t(tile)]);
+                        if (active_[p]) pixels.push_back(p);
                     }
-            }
-        });
-        return dropped;
+        return pixels;
     }
 
     // Converged pixels, then the dilation described above; false once none is left active.
