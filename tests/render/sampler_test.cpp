@@ -2,8 +2,8 @@
 // form a (0,m,2)-net (every elementary box of area 2^−m holds exactly one point), the 4D draw's
 // first and last pairs do too (its last pair to t = 1), and its four dimensions jointly form a
 // (2,m,4)-net, the t-value of Sobol's first four dimensions. The byte tables agree with the
-// direction-number recurrence bit by bit, and
-// the bit reversal and the scramble's shortcut agree with their definitions.
+// direction-number recurrence bit by bit, and the bit reversal and the scramble's shortcut agree
+// with their definitions.
 #include "ov9d/render/sampler.h"
 
 #include <functional>

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <stdexcept>
 
 #include "bench_timing.h"
 #include "equal_quality.h"
@@ -23,6 +22,14 @@ void add_adaptive_options(CLI::App& app, AdaptiveComparison* a) {
                    "in levels) or pixel (Cycles')")
         ->transform(CLI::CheckedTransformer(std::map<std::string, AdaptiveError>{
             {"frame", AdaptiveError::Frame}, {"pixel", AdaptiveError::Pixel}}));
+    // Checked once every option is read, before any render: the two measures' scales differ.
+    app.parse_complete_callback([a] {
+        if (a->error == AdaptiveError::Pixel)
+            for (const double t : a->thresholds)
+                if (t > 1)
+                    throw CLI::ValidationError("--adaptive",
+                                               "the pixel measure's thresholds are at most 1");
+    });
     app.add_option("--adaptive-max-spp", a->max_spp, "ov9d adaptive: most spp")
         ->check(CLI::PositiveNumber);
     app.add_option("--adaptive-min-spp", a->min_spp, "ov9d adaptive: first check")
@@ -71,6 +78,10 @@ Rgb8Image render_beside_samples(const Srgb8Image& render, const std::vector<int>
 
 namespace {
 
+const char* error_name(AdaptiveError e) {
+    return e == AdaptiveError::Frame ? "frame" : "pixel";
+}
+
 struct ThresholdSweep {
     std::vector<SweepPoint> own, common;  // the sweep's order stands in for spp
 };
@@ -85,11 +96,6 @@ ThresholdSweep sweep_thresholds(
         thresholds = a.error == AdaptiveError::Frame
                          ? std::vector<double>{16, 8, 4, 2, 1, 0.5, 0.25, 0.125}
                          : std::vector<double>{1, 0.64, 0.32, 0.16, 0.08, 0.04, 0.02, 0.01};
-    if (a.error == AdaptiveError::Pixel)
-        for (const double t : thresholds)
-            if (t > 1)
-                throw std::runtime_error(
-                    "--adaptive: the pixel measure's thresholds are at most 1");
     std::sort(thresholds.begin(), thresholds.end(), std::greater<>());  // ascending time
     ThresholdSweep sweep;
     Table table({"ov9d threshold", "mean spp (traced px)", "ov9d " + names.ov9d_time + " s",
@@ -109,7 +115,7 @@ ThresholdSweep sweep_thresholds(
                    fmt(run.seconds), fmt(sweep.own.back().rmse), fmt(sweep.common.back().rmse)});
     }
     std::printf("\nAdaptive sampling, ov9d (%s error, at most %d spp, checks from %d):\n",
-                a.error == AdaptiveError::Frame ? "frame" : "pixel", a.max_spp, a.min_spp);
+                error_name(a.error), a.max_spp, a.min_spp);
     table.print();
     std::printf(
         "pictures (the render, and beside it the samples per pixel from 1 dark blue to %d "
@@ -139,16 +145,15 @@ void compare_adaptive(const AdaptiveComparison& a, const AdaptiveNames& names,
             eq.add({fmt(a.cycles_threshold) + " / " + std::to_string(max_spp),
                     use_own ? "own" : "common", fmt(target), fmt(c.sampling_s), ok ? fmt(t) : "–",
                     ok ? fmt(c.sampling_s / t) : "–"});
-            print_bench_line(names.bench_name,
-                             {{"filter", filter},
-                              {"reference", use_own ? "own" : "common"},
-                              {"ov9d_error", a.error == AdaptiveError::Frame ? "frame" : "pixel"},
-                              {"cycles_threshold", fmt(a.cycles_threshold, 4)},
-                              {"cycles_max_spp", std::to_string(max_spp)},
-                              {"rmse", fmt(target, 4)},
-                              {"cycles_sampling_s", fmt(c.sampling_s, 4)},
-                              {"ov9d_" + names.ov9d_time + "_s", fmt(t, 4)},
-                              {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
+            print_bench_line(names.bench_name, {{"filter", filter},
+                                                {"reference", use_own ? "own" : "common"},
+                                                {"ov9d_error", error_name(a.error)},
+                                                {"cycles_threshold", fmt(a.cycles_threshold, 4)},
+                                                {"cycles_max_spp", std::to_string(max_spp)},
+                                                {"rmse", fmt(target, 4)},
+                                                {"cycles_sampling_s", fmt(c.sampling_s, 4)},
+                                                {"ov9d_" + names.ov9d_time + "_s", fmt(t, 4)},
+                                                {"ratio_sampling_s", fmt(c.sampling_s / t, 4)}});
         }
     }
     std::printf(

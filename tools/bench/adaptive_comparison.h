@@ -32,8 +32,7 @@ struct AdaptiveComparison {
 };
 
 // --adaptive, --adaptive-error, --adaptive-max-spp, --adaptive-min-spp, --cycles-threshold,
-// --cycles-adaptive-max,
-// --no-adaptive.
+// --cycles-adaptive-max, --no-adaptive.
 void add_adaptive_options(CLI::App& app, AdaptiveComparison* a);
 
 // One ov9d render with adaptive sampling: the time the caller measures (a full frame, or the
