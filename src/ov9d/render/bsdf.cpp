@@ -80,11 +80,6 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
     if (n_.dot(ng_) < 0) n_ = -n_;
     n_diffuse_ = reflection_normal(n_, ng_, wo);
     raised_ = n_diffuse_ != n_;
-    n_spec_ = specular_normal(n_, ng_, wo);
-    basis(n_spec_, &t_, &b_);
-    wo_ = to_local(wo);
-    if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // only when ωo lies in the geometric surface
-    wo_.normalize();
     // Schlick's Fresnel at the shading normal, as a shading-normal-only renderer weighs it.
     const float x = 1.0f - std::clamp(static_cast<float>(n_.dot(wo)), 0.0f, 1.0f);
     const float x2 = x * x;
@@ -101,8 +96,16 @@ Bsdf::Bsdf(const BsdfParams& p, const Vec3& n, const Vec3& ng, const Vec3& wo) :
         p_specular_ = ws > 0 ? 1.0 : wd > 0 ? 0.0 : 0.5;
     else
         p_specular_ = std::clamp(ws / (ws + wd), 0.05, 0.95);
-    // Smith's Λ(ωo) serves the specular lobe alone (a Lambert surface's bounce skips its sqrt).
-    lambda_wo_ = p_specular_ > 0 ? lambda(wo_) : 0.0;
+    // The specular lobe's frame, ωo in it and Smith's Λ(ωo) serve that lobe alone: a Lambert
+    // surface (most of a room's bounces) skips them, and eval, pdf and sample never read them.
+    if (p_specular_ > 0) {
+        n_spec_ = specular_normal(n_, ng_, wo);
+        basis(n_spec_, &t_, &b_);
+        wo_ = to_local(wo);
+        if (wo_.z() < 1e-6) wo_.z() = 1e-6;  // only when ωo lies in the geometric surface
+        wo_.normalize();
+        lambda_wo_ = lambda(wo_);
+    }
 }
 
 double Bsdf::ggx_d(const Vec3& h) const {
@@ -134,10 +137,11 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
                 ? Rgb(diffuse_ * float(cos_diffuse *
                                        (raised_ ? bump_shadowing(n_, n_diffuse_, wi_world) : 1.0)))
                 : Rgb::Zero();
+    if (!(p_specular_ > 0)) return f;
     const Vec3 wi = to_local(wi_world);
     if (wi.z() <= 0) return f;
     Vec3 h = wo_ + wi;
-    if (p_specular_ > 0 && h.squaredNorm() > 0) {
+    if (h.squaredNorm() > 0) {
         h.normalize();
         const double g2 = 1.0 / (1.0 + lambda_wo_ + lambda(wi));
         const double spec = ggx_d(h) * g2 / (4.0 * wo_.z());  // × cos θi / cos θi
@@ -149,10 +153,11 @@ Rgb Bsdf::eval(const Vec3& wi_world) const {
 double Bsdf::pdf(const Vec3& wi_world) const {
     if (!same_side(wi_world)) return 0.0;
     const double pdf_diffuse = std::max(0.0, wi_world.dot(n_diffuse_)) / M_PI;
+    if (!(p_specular_ > 0)) return pdf_diffuse;  // 0 · pdf_spec + 1 · pdf_diffuse, bit for bit
     const Vec3 wi = to_local(wi_world);
     double pdf_spec = 0.0;
     Vec3 h = wo_ + wi;
-    if (p_specular_ > 0 && wi.z() > 0 && h.squaredNorm() > 0) {
+    if (wi.z() > 0 && h.squaredNorm() > 0) {
         h.normalize();
         // Visible-normal sampling: D_wo(h) / (4 ωo·h) = G1(ωo) D(h) / (4 cos θo).
         pdf_spec = ggx_d(h) / ((1.0 + lambda_wo_) * 4.0 * wo_.z());
@@ -161,12 +166,12 @@ double Bsdf::pdf(const Vec3& wi_world) const {
 }
 
 Vec3 Bsdf::sample_cosine(const Vec2& u) const {
-    // Malley's method about the diffuse lobe's normal, in a frame of its own when the specular
-    // lobe's turned away from it.
+    // Malley's method about the diffuse lobe's normal, in a frame of its own when there is no
+    // specular lobe's to share or that lobe turned away from it.
     const double r = std::sqrt(u.x());
     const Eigen::Vector2d c = circle_point(u.y());
     const Vec3 local(r * c.x(), r * c.y(), std::sqrt(std::max(0.0, 1.0 - u.x())));
-    if (n_spec_ == n_diffuse_) return to_world(local);
+    if (p_specular_ > 0 && n_spec_ == n_diffuse_) return to_world(local);
     Vec3 t, b;
     basis(n_diffuse_, &t, &b);
     return local.x() * t + local.y() * b + local.z() * n_diffuse_;

@@ -85,12 +85,13 @@ class Bsdf {
     bool same_side(const Vec3& wi) const;
     Vec3 sample_cosine(const Vec2& u) const;  // the Lambert lobe, about n_diffuse_
 
-    Vec3 n_, n_diffuse_, n_spec_, t_, b_, ng_;
-    bool raised_ = false;   // n_diffuse_ is not n_: the diffuse lobe takes bump_shadowing
-    Vec3 wo_;               // in the specular frame
-    double lambda_wo_ = 0;  // Smith's Λ(ωo), shared by every eval and pdf
-    Rgb diffuse_;           // (1 − F(n·ωo)) (1 − metallic) base / π
-    Rgb specular_;          // F(n·ωo)
+    Vec3 n_, n_diffuse_, ng_;
+    Vec3 n_spec_ = Vec3::Zero(), t_ = Vec3::Zero(), b_ = Vec3::Zero();  // set for a specular lobe
+    bool raised_ = false;     // n_diffuse_ is not n_: the diffuse lobe takes bump_shadowing
+    Vec3 wo_ = Vec3::Zero();  // in the specular frame
+    double lambda_wo_ = 0;    // Smith's Λ(ωo), shared by every eval and pdf
+    Rgb diffuse_;             // (1 − F(n·ωo)) (1 − metallic) base / π
+    Rgb specular_;            // F(n·ωo)
     double alpha_ = 1.0;
     double p_specular_ = 0.5;
 };
