@@ -34,7 +34,8 @@ struct FloorShot {
 FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<PointLight>& points,
                       int spp, const Mesh* emitter = nullptr,
                       const RigidTransform& cam_from_emitter = {},
-                      const Environment& environment = Environment(), float clamp_indirect = 0.0f) {
+                      const Environment& environment = Environment(), float clamp_indirect = 0.0f,
+                      int max_depth = 2) {
     EmbreeDevice device;
     Mesh floor = test::square_mesh(4000);
     floor.materials[0].specular_weight = 0.0f;  // Lambert only
@@ -54,7 +55,7 @@ FloorShot shoot_floor(const std::vector<RectLight>& rects, const std::vector<Poi
     cam.K << 300, 0, 16.5, 0, 300, 16.5, 0, 0, 1;
     RenderSettings settings;
     settings.spp = spp;
-    settings.max_depth = 2;  // direct light only: the floor cannot see itself
+    settings.max_depth = max_depth;  // 2 or 3: direct light only, the floor cannot see itself
     settings.clamp_indirect = clamp_indirect;
     RgbImage img = render_rgb(scene, cam, lights, environment, Background{}, settings);
     return {img.linear[16 * 33 + 16], Vec3(0, 0, 1000)};
@@ -94,6 +95,33 @@ TEST(Lights, RectangleIrradianceOnALambertFloorIsTheFormFactor) {
     const double E = side_light_irradiance();
     const double expected = E / M_PI;  // Lambert, albedo 1
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(shot.centre[c], expected, 0.02 * expected) << c;
+}
+
+// At a path's last vertex that gathers light a Lambert surface under lamps takes its light sample
+// at full weight and traces no BSDF sample (path_tracer.cpp, light_sampling_alone). With
+// max_depth 2 the floor's vertex is that last one; with 3 it weighs its light sample against a
+// BSDF sample by MIS. Both must give the form factor, and they must differ in their bits, or
+// the floor took the same strategy twice.
+TEST(Lights, TheLastVertexsLightSampleAloneGivesWhatMisGives) {
+    const double expected = side_light_irradiance() / M_PI;
+    const FloorShot alone = shoot_floor({side_light()}, {}, 256, nullptr, {}, Environment(), 0, 2);
+    const FloorShot mis = shoot_floor({side_light()}, {}, 256, nullptr, {}, Environment(), 0, 3);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(alone.centre[c], expected, 0.02 * expected) << c;
+        EXPECT_NEAR(mis.centre[c], expected, 0.02 * expected) << c;
+    }
+    EXPECT_NE(alone.centre, mis.centre);
+    const Mesh panel = side_panel(2.0f);
+    const RigidTransform cam_from_panel{Mat3::Identity(), Vec3(0, 0, 700)};
+    const FloorShot mesh_alone =
+        shoot_floor({}, {}, 256, &panel, cam_from_panel, Environment(), 0, 2);
+    const FloorShot mesh_mis =
+        shoot_floor({}, {}, 256, &panel, cam_from_panel, Environment(), 0, 3);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(mesh_alone.centre[c], expected, 0.02 * expected) << c;
+        EXPECT_NEAR(mesh_mis.centre[c], expected, 0.02 * expected) << c;
+    }
+    EXPECT_NE(mesh_alone.centre, mesh_mis.centre);
 }
 
 TEST(Lights, EmissiveMeshIrradianceIsTheFormFactorToo) {
@@ -212,17 +240,18 @@ TEST(Lights, ARectangleUnderASkyAddsItsFormFactorToTheSkys) {
 // floor's BSDF sample hits is as direct as its light sample. Each source here is bright enough
 // that every BSDF-found sample sums far above the limit of 10; clamping those (it did, taking
 // the vertex the light was hit at for the bounce count) left the rectangle's floor 8% dark.
+// max_depth 3, so that the floor's vertex, not the last one, samples its BSDF as well.
 TEST(Lights, TheIndirectClampLeavesDirectLightAloneHoweverItIsFound) {
     const float clamp = 10.0f;
     RectLight bright = side_light();
     bright.radiance = Rgb(200, 200, 200);
     const double E = 100 * side_light_irradiance();
-    FloorShot rect = shoot_floor({bright}, {}, 256, nullptr, {}, Environment(), clamp);
+    FloorShot rect = shoot_floor({bright}, {}, 256, nullptr, {}, Environment(), clamp, 3);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(rect.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
 
     const Mesh panel = side_panel(200.0f);
-    FloorShot mesh =
-        shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)}, Environment(), clamp);
+    FloorShot mesh = shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)},
+                                 Environment(), clamp, 3);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mesh.centre[c], E / M_PI, 0.02 * E / M_PI) << c;
 
     // A white floor under a uniform sky of radiance L returns L.

@@ -75,6 +75,8 @@ class Bsdf {
     // The diffuse lobe's normal (reflection_normal of the shading normal turned to the viewer's
     // side), which light choice bounds its cosines with.
     const Vec3& normal() const { return n_diffuse_; }
+    // Whether sample() ever takes the specular lobe (false for a Lambert-only surface).
+    bool has_specular_lobe() const { return p_specular_ > 0; }
 
   private:
     // The specular lobe's frame (about specular_normal).

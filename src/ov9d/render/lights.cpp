@@ -83,6 +83,7 @@ void LightSet::add_emissive_triangles(const FrameScene& scene) {
             et.e2 = inst.cam_from_model * mesh->positions[tri[2]].cast<double>() - et.p0;
             et.emission = e;
             et.area = 0.5 * et.e1.cross(et.e2).norm();
+            et.unit_normal = et.e1.cross(et.e2).normalized();
             if (!(et.area > 0) || !(luminance(e) > 0)) continue;
             emissive_index_[i][t] = int(emissive_.size());
             emissive_.push_back(et);
@@ -253,8 +254,7 @@ bool LightSet::sample(const Receiver& at, double u_choice, const Vec2& u, LightS
             if (!(dist2 > 0)) return false;
             const double dist = std::sqrt(dist2);
             d /= dist;
-            const Vec3 n = t.e1.cross(t.e2).normalized();
-            const double cos_l = std::abs(d.dot(n));
+            const double cos_l = std::abs(d.dot(t.unit_normal));
             if (!(cos_l > 0)) return false;
             s->wi = d;
             s->distance = dist;

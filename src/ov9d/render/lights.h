@@ -44,6 +44,9 @@ class LightSet {
     LightSet(const FrameScene& scene, std::vector<PointLight> points, const Environment& env);
 
     bool empty() const { return entries_.empty(); }
+    // Whether an environment gives light: light sampling alone finds a sky worse than sampling
+    // a Lambert surface's cosine does.
+    bool has_environment() const { return env_entry_ >= 0; }
     bool sample(const Receiver& at, double u_choice, const Vec2& u, LightSample* s) const;
 
     // Densities of the same strategy for a direction found by BSDF sampling.
@@ -83,7 +86,8 @@ class LightSet {
     static double choice_pmf(double estimate, bool reachable, const ChoiceTotals& t);
     struct EmissiveTriangle {
         int instance, prim;
-        Vec3 p0, e1, e2;  // camera frame
+        Vec3 p0, e1, e2;   // camera frame
+        Vec3 unit_normal;  // e1 × e2, normalised once: every light sample on it needs it
         Rgb emission;
         double area;
     };

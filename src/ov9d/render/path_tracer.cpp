@@ -111,9 +111,12 @@ class PathTracer {
             if (depth + 1 >= settings_.max_depth) break;
 
             const Bsdf bsdf(sp.bsdf, sp.ns, sp.ng, -path.dir);
-            L += clamped(
-                sample_ld(sp, bsdf, path.beta, sampler, depth == 0 ? &u_first_light : nullptr),
-                depth);
+            const Vec2* u_light = depth == 0 ? &u_first_light : nullptr;
+            if (light_sampling_alone(bsdf, depth)) {
+                L += clamped(sample_ld(sp, bsdf, path.beta, sampler, u_light, false), depth);
+                break;
+            }
+            L += clamped(sample_ld(sp, bsdf, path.beta, sampler, u_light), depth);
             if (!sample_next_vertex(bsdf, sp, depth, sampler, &path)) break;
         }
         return L;
@@ -123,6 +126,17 @@ class PathTracer {
     Vec3 camera_dir(int x, int y, const Vec2& u) const {
         const Vec2 offset = settings_.filter.sample(u);
         return camera_ray_dir(cam_, x + offset.x(), y + offset.y()).normalized();
+    }
+
+    // At the path's last vertex that gathers light, its BSDF sample could only find a light
+    // that light sampling finds too: the vertex after adds nothing but emission. For a Lambert
+    // surface lit by lamps and emitters (no sky), MIS gives that sample almost no weight, so the
+    // vertex takes its light sample at full weight instead, still unbiased, and the path ends
+    // there without the last ray and its shading. A glossy lobe or a sky keeps both strategies:
+    // there BSDF sampling is the better of the two.
+    bool light_sampling_alone(const Bsdf& bsdf, int depth) const {
+        return depth + 2 >= settings_.max_depth && !bsdf.has_specular_lobe() &&
+               !lights_.has_environment();
     }
 
     // The closest surface along the path's next segment beyond `tnear`. Camera rays see rect
@@ -170,12 +184,12 @@ class PathTracer {
     }
 
     // Next-event estimation: one light sample, its shadow ray, weighted against BSDF sampling by
-    // the power heuristic. Returns beta · f · Le · w / pdf, in that order of products. Draws one
-    // sampler dimension for the light's choice and, unless `u_position` gives the position on the
-    // light (the first vertex's, from the camera's 4D point), one 2D pair: the same whatever
-    // happens.
+    // the power heuristic (at full weight if `against_bsdf` is false: no BSDF sample competes).
+    // Returns beta · f · Le · w / pdf, in that order of products. Draws one sampler dimension
+    // for the light's choice and, unless `u_position` gives the position on the light (the first
+    // vertex's, from the camera's 4D point), one 2D pair: the same whatever happens.
     Rgb sample_ld(const ShadingPoint& sp, const Bsdf& bsdf, const Rgb& beta, PixelSampler& sampler,
-                  const Vec2* u_position = nullptr) const {
+                  const Vec2* u_position, bool against_bsdf = true) const {
         const double u_light = sampler.next_1d();
         const Vec2 u_light2 = u_position ? *u_position : sampler.next_2d();
         LightSample ls;
@@ -183,7 +197,7 @@ class PathTracer {
         const Rgb f = bsdf.eval(ls.wi);
         if (!(f.maxCoeff() > 0 && ls.radiance.maxCoeff() > 0)) return Rgb::Zero();
         if (!unoccluded(sp, ls)) return Rgb::Zero();
-        const double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
+        const double w = ls.delta || !against_bsdf ? 1.0 : power_heuristic(ls.pdf, bsdf.pdf(ls.wi));
         return beta.cwiseProduct(f).cwiseProduct(ls.radiance) * float(w / ls.pdf);
     }
 
