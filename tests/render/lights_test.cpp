@@ -124,6 +124,44 @@ TEST(Lights, TheLastVertexsLightSampleAloneGivesWhatMisGives) {
     EXPECT_NE(mesh_alone.centre, mesh_mis.centre);
 }
 
+// An emissive sphere is no light of the light set (only meshes' triangles are): BSDF sampling
+// alone finds it, so the floor's last vertex must keep its BSDF sample. A sphere of radiance L
+// and radius r whose centre is D away, at θ from the floor's normal, sends E = π L (r/D)² cos θ;
+// the floor returns E / π.
+TEST(Lights, AnEmitterTheLightsCannotPickStillLightsTheLastVertex) {
+    const double L = 3, r = 200;
+    Material glow;
+    glow.base_color_factor = Eigen::Vector4f(0, 0, 0, 1);
+    glow.emission = Eigen::Vector3f::Constant(float(L));
+    EmbreeDevice device;
+    Mesh floor = test::square_mesh(4000);
+    floor.materials[0].specular_weight = 0.0f;
+    floor.materials[0].base_color_factor = Eigen::Vector4f(1, 1, 1, 1);
+    ShapeBvh floor_shape(device, floor);
+    ShapeBvh sphere(device, r, glow);
+    // As shoot_floor's: the floor 1000 mm in front of the camera, facing it; the sphere 300 mm
+    // above it and 300 mm to the side, off the centre pixels' line of sight.
+    const RigidTransform cam_from_floor{axis_angle(Vec3::UnitX(), M_PI), Vec3(0, 0, 1000)};
+    const RigidTransform cam_from_sphere{Mat3::Identity(), Vec3(300, 0, 700)};
+    FrameScene scene(device,
+                     {{&floor_shape, cam_from_floor, false}, {&sphere, cam_from_sphere, true}});
+    const Environment dark;
+    const LightSet lights(scene, {}, dark);
+    ASSERT_FALSE(lights.samples_every_emitter());
+    Camera cam = test::small_camera(33, 33);
+    cam.K << 300, 0, 16.5, 0, 300, 16.5, 0, 0, 1;
+    RenderSettings settings;
+    settings.spp = 1024;
+    settings.max_depth = 2;  // the floor's vertex is the last that gathers light
+    const RgbImage img = render_rgb(scene, cam, lights, dark, Background{}, settings);
+    double mean = 0;  // over the centre 5 × 5 pixels: 17 mm of floor, where E varies by < 1%
+    for (int y = 14; y <= 18; ++y)
+        for (int x = 14; x <= 18; ++x) mean += img.linear[size_t(y) * 33 + x].mean() / 25.0;
+    const double D = std::sqrt(2.0) * 300, cos_theta = std::sqrt(0.5);
+    const double expected = L * (r / D) * (r / D) * cos_theta;
+    EXPECT_NEAR(mean, expected, 0.05 * expected);
+}
+
 TEST(Lights, EmissiveMeshIrradianceIsTheFormFactorToo) {
     const Mesh panel = side_panel(2.0f);  // the emitter above, as an emissive mesh instance
     FloorShot shot = shoot_floor({}, {}, 256, &panel, {Mat3::Identity(), Vec3(0, 0, 700)});

@@ -18,8 +18,8 @@ struct RenderInstance {
     RigidTransform cam_from_model;
     bool scenery = false;  // seen and lit, but not an annotated object (no mask, no NOCS)
     // This instance's own surfaces, in place of its mesh's (same count and order; textures are
-    // still the mesh's): one BVH serves objects whose surfaces a scene draws anew. Emission
-    // stays the mesh's, as the light sampler found it.
+    // still the mesh's): one BVH serves objects whose surfaces a scene draws anew. The light
+    // sampler reads emission from the same list.
     const std::vector<Material>* materials = nullptr;
 };
 

@@ -58,21 +58,27 @@ LightSet::LightSet(const FrameScene& scene, std::vector<PointLight> points, cons
 }
 
 // Emissive triangles of every instance, as one entry of the choice: by power among themselves.
+// Their emission is read from the materials shading reads (the instance's own, if it has them).
 void LightSet::add_emissive_triangles(const FrameScene& scene) {
     emissive_index_.resize(scene.instances().size());
     std::vector<double> tri_power;
     for (size_t i = 0; i < scene.instances().size(); ++i) {
         const RenderInstance& inst = scene.instances()[i];
-        const Mesh* mesh = inst.shape->mesh();
-        if (!mesh) continue;
+        const std::vector<Material>& materials =
+            inst.materials ? *inst.materials : inst.shape->materials();
         bool any = false;
-        for (const Material& m : mesh->materials) any |= m.emission.maxCoeff() > 0;
+        for (const Material& m : materials) any |= m.emission.maxCoeff() > 0;
         if (!any) continue;
+        const Mesh* mesh = inst.shape->mesh();
+        if (!mesh) {
+            unsampled_emitters_ = true;
+            continue;
+        }
         emissive_index_[i].assign(mesh->triangles.size(), -1);
         for (size_t t = 0; t < mesh->triangles.size(); ++t) {
             int mi = mesh->triangle_materials.empty() ? 0 : mesh->triangle_materials[t];
-            if (mi < 0 || mi >= int(mesh->materials.size())) continue;
-            const Rgb e = mesh->materials[mi].emission;
+            if (mi < 0 || mi >= int(materials.size())) continue;
+            const Rgb e = materials[mi].emission;
             if (!(e.maxCoeff() > 0)) continue;
             const auto& tri = mesh->triangles[t];
             EmissiveTriangle et;

@@ -47,6 +47,9 @@ class LightSet {
     // Whether an environment gives light: light sampling alone finds a sky worse than sampling
     // a Lambert surface's cosine does.
     bool has_environment() const { return env_entry_ >= 0; }
+    // Whether every surface that emits is among the lights; an emissive sphere (test scenes) is
+    // not, and only BSDF sampling finds it.
+    bool samples_every_emitter() const { return !unsampled_emitters_; }
     bool sample(const Receiver& at, double u_choice, const Vec2& u, LightSample* s) const;
 
     // Densities of the same strategy for a direction found by BSDF sampling.
@@ -102,6 +105,7 @@ class LightSet {
     Distribution1D emissive_choice_;  // among emissive triangles, by power
     int env_entry_ = -1;
     int emissive_entry_ = -1;
+    bool unsampled_emitters_ = false;
     std::vector<std::vector<int>> emissive_index_;  // instance → prim → emissive_ index (or −1)
 };
 

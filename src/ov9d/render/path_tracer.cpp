@@ -133,10 +133,11 @@ class PathTracer {
     // surface lit by lamps and emitters (no sky), MIS gives that sample almost no weight, so the
     // vertex takes its light sample at full weight instead, still unbiased, and the path ends
     // there without the last ray and its shading. A glossy lobe or a sky keeps both strategies:
-    // there BSDF sampling is the better of the two.
+    // there BSDF sampling is the better of the two; so does an emitter light sampling cannot
+    // pick.
     bool light_sampling_alone(const Bsdf& bsdf, int depth) const {
         return depth + 2 >= settings_.max_depth && !bsdf.has_specular_lobe() &&
-               !lights_.has_environment();
+               !lights_.has_environment() && lights_.samples_every_emitter();
     }
 
     // The closest surface along the path's next segment beyond `tnear`. Camera rays see rect
