@@ -130,11 +130,11 @@ class PathTracer {
 
     // At the path's last vertex that gathers light, its BSDF sample could only find a light
     // that light sampling finds too: the vertex after adds nothing but emission. For a Lambert
-    // surface lit by lamps and emitters (no sky), MIS gives that sample almost no weight, so the
-    // vertex takes its light sample at full weight instead, still unbiased, and the path ends
-    // there without the last ray and its shading. A glossy lobe or a sky keeps both strategies:
-    // there BSDF sampling is the better of the two; so does an emitter light sampling cannot
-    // pick.
+    // surface under lamps that each fill a modest solid angle (the recipes' panels and points;
+    // no sky), MIS gives that sample little weight, so the vertex takes its light sample at full
+    // weight instead, still unbiased, and the path ends there without the last ray and its
+    // shading. A glossy lobe or a sky keeps both strategies: there BSDF sampling is the better
+    // of the two; so does an emitter light sampling cannot pick.
     bool light_sampling_alone(const Bsdf& bsdf, int depth) const {
         return depth + 2 >= settings_.max_depth && !bsdf.has_specular_lobe() &&
                !lights_.has_environment() && lights_.samples_every_emitter();
